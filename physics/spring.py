@@ -1,0 +1,92 @@
+"""A damped spring with gravity (chapter 4's SpringODE), and its exact solution.
+
+Book: *Physics for Game Programmers*, chapter 4 ("Kinematics"): SpringODE,
+SpringSimulator and RK4Spring. State ``q = [v, x]`` (m/s, m), x positive up;
+a mass ``m`` (kg) on a spring of stiffness ``k`` (N/m) with viscous damping
+``mu`` (kg/s), in gravity ``G = -9.81`` m/s^2 (the book keeps gravity in)::
+
+    dv/dt = G - (mu*v + k*x)/m
+    dx/dt = v
+
+Equilibrium is at ``x_eq = m*G/k`` (-0.4905 m for SpringSimulator's 1 kg on
+20 N/m). The book's RK4Spring (m 1, mu 1.5, k 20, x0 -0.2, dt 0.1) prints
+x(0.1) = -0.2271678 with gravity; its shipped output file was made without.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .ode import FloatArray
+
+G = -9.81
+"""m/s^2, signed (x is up). The book's value."""
+
+V, X = 0, 1
+"""Indices into the state ``[v, x]``."""
+
+
+@dataclass(frozen=True)
+class Spring:
+    """Mass-spring-damper parameters. Defaults are RK4Spring's."""
+
+    mass: float = 1.0
+    """kg, > 0"""
+    damping: float = 1.5
+    """mu, kg/s, >= 0"""
+    stiffness: float = 20.0
+    """k, N/m, > 0"""
+    gravity: float = G
+    """m/s^2 along x (0 for a horizontal spring)"""
+
+    def __post_init__(self) -> None:
+        for name, value, low_ok in (("mass", self.mass, False), ("damping", self.damping, True),
+                                    ("stiffness", self.stiffness, False)):
+            if not (math.isfinite(value) and (value > 0.0 or (low_ok and value == 0.0))):
+                sign = ">=" if low_ok else ">"
+                raise ValueError(f"{name} must be a finite number {sign} 0, got {value!r}")
+        if not math.isfinite(self.gravity):
+            raise ValueError(f"gravity must be a finite number, got {self.gravity!r}")
+
+    @property
+    def equilibrium_m(self) -> float:
+        """Rest position m*G/k, m."""
+        return self.mass * self.gravity / self.stiffness
+
+    def rhs(self, t: float, q: FloatArray) -> FloatArray:
+        """``dq/dt`` for ``[v, x]`` (shape ``(2,)`` or ``(N, 2)``); ``t`` is unused."""
+        out = np.empty_like(q)
+        v, x = q[..., V], q[..., X]
+        out[..., V] = self.gravity - (self.damping * v + self.stiffness * x) / self.mass
+        out[..., X] = v
+        return out
+
+    def exact(self, t: float, x0: float, v0: float = 0.0) -> tuple[float, float]:
+        """The analytic ``(v, x)`` at time ``t`` s from ``x0`` m and ``v0`` m/s.
+
+        With ``y = x - x_eq``, ``gamma = mu/(2m)`` and ``w0^2 = k/m`` the motion
+        is ``y'' + 2*gamma*y' + w0^2*y = 0``: under-, critically or over-damped
+        according to the sign of ``w0^2 - gamma^2``.
+        """
+        gamma = self.damping / (2.0 * self.mass)
+        w2 = self.stiffness / self.mass - gamma * gamma
+        y0 = x0 - self.equilibrium_m
+        c = v0 + gamma * y0
+        decay = math.exp(-gamma * t)
+        if w2 > 0.0:
+            w = math.sqrt(w2)
+            cos, sin = math.cos(w * t), math.sin(w * t)
+            y = decay * (y0 * cos + c / w * sin)
+            dy = decay * (v0 * cos - (gamma * c / w + w * y0) * sin)
+        elif w2 == 0.0:
+            y = decay * (y0 + c * t)
+            dy = decay * (v0 - gamma * c * t)
+        else:
+            w = math.sqrt(-w2)
+            ch, sh = math.cosh(w * t), math.sinh(w * t)
+            y = decay * (y0 * ch + c / w * sh)
+            dy = decay * (v0 * ch + (w * y0 - gamma * c / w) * sh)
+        return dy, y + self.equilibrium_m
