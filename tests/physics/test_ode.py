@@ -131,3 +131,17 @@ def test_locate_crossing_rejects_no_crossing() -> None:
     q0 = state((0.0, 0.0, 5.0), (1.0, 0.0, 0.0))
     with pytest.raises(ValueError, match="does not cross"):
         locate_crossing(model.rhs, 0.0, q0, 0.1, model.step(0.0, q0, 0.1), Z, 0.0)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"mass": 0.0}, "mass"),
+        ({"damping": -1.0}, "damping"),
+        ({"stiffness": math.nan}, "stiffness"),
+        ({"gravity": math.inf}, "gravity"),
+    ],
+)
+def test_spring_rejects_bad_parameters(kwargs: dict[str, float], name: str) -> None:
+    with pytest.raises(ValueError, match=name):
+        Spring(**kwargs)
