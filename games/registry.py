@@ -1,6 +1,16 @@
-"""The games that `python -m games` knows: name on the command line -> one-line description.
+"""The games that `python -m games` knows, by the name used on the command line."""
 
-Filled in as the games land (the engine issue brings the first one).
-"""
+from __future__ import annotations
 
-GAMES: dict[str, str] = {}
+from .engine.game import Game, View
+from .projectile import GAME as PROJECTILE
+from .projectile import VIEW as PROJECTILE_VIEW
+
+GAMES: dict[str, tuple[type[Game], type[View]]] = {
+    PROJECTILE.name: (PROJECTILE, PROJECTILE_VIEW),
+}
+
+
+def lookup(name: str) -> tuple[type[Game], type[View]] | None:
+    """The (game, view) classes registered as ``name``, or None."""
+    return GAMES.get(name)

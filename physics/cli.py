@@ -27,7 +27,7 @@ FINE_DT = 0.001
 """Default tick without --book, s."""
 
 
-class _Parser(argparse.ArgumentParser):
+class OneLineParser(argparse.ArgumentParser):
     """argparse with one-line errors (no usage dump) and exit status 2."""
 
     def error(self, message: str) -> NoReturn:
@@ -150,7 +150,7 @@ def _atmosphere(args: argparse.Namespace, parser: argparse.ArgumentParser) -> in
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="python -m physics",
+    parser = OneLineParser(prog="python -m physics",
                      description="Calculator over the models of Physics for Game Programmers.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 

@@ -1,0 +1,134 @@
+"""``python -m games``: the launcher, ``list``, ``play`` and ``replay``.
+
+Public interface (keep the names): ``play GAME [--seed N] [--record FILE]
+[--size WxH]`` and ``replay FILE... [--render] [--screenshot TICK:PATH]
+[--check] [--update] [--size WxH]``. Exit status of ``replay``: 0 all ok,
+1 a mismatch, 2 an invalid file or bad arguments.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from physics.cli import OneLineParser
+
+from .engine import replay as rp
+from .registry import GAMES, lookup
+
+
+def _size(text: str) -> tuple[int, int]:
+    parts = text.lower().split("x")
+    try:
+        w, h = (int(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT such as 1280x720, got {text!r}")\
+            from None
+    if not (160 <= w <= 7680 and 120 <= h <= 4320):
+        raise argparse.ArgumentTypeError(
+            f"size must be between 160x120 and 7680x4320, got {text!r}")
+    return w, h
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if not 0 <= value < 2**63:
+        raise argparse.ArgumentTypeError(f"must be in [0, 2^63), got {text!r}")
+    return value
+
+
+def _screenshot(text: str) -> tuple[int, str]:
+    tick, sep, path = text.partition(":")
+    if not sep or not path or not tick.isdigit():
+        raise argparse.ArgumentTypeError(f"expected TICK:PATH such as 120:shot.png, got {text!r}")
+    return int(tick), path
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = OneLineParser(prog="python -m games",
+                           description="Physics games. Without a command: open the launcher.")
+    parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+                        help="window size (default 1280x720)")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.add_parser("list", help="print each game: its name, then a one-line description")
+    p = sub.add_parser("play", help="play one game in a window")
+    p.add_argument("game", choices=sorted(GAMES), metavar="GAME",
+                   help=f"one of: {', '.join(sorted(GAMES))}")
+    p.add_argument("--seed", type=_seed, default=0, help="random seed (default 0)")
+    p.add_argument("--record", metavar="FILE", help="write a replay of the session to FILE")
+    p.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+                   help="window size (default 1280x720)")
+    r = sub.add_parser("replay", help="run replay files headless and check them")
+    r.add_argument("files", nargs="+", metavar="FILE")
+    r.add_argument("--render", action="store_true",
+                   help="draw every tick to an offscreen surface (catches drawing bugs)")
+    r.add_argument("--screenshot", type=_screenshot, action="append", default=[],
+                   metavar="TICK:PATH", help="save a PNG after TICK ticks (repeatable)")
+    r.add_argument("--check", action="store_true",
+                   help="fail (MISMATCH) a replay that has no expect block")
+    r.add_argument("--update", action="store_true",
+                   help="rewrite each file's expect block from this run")
+    r.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+                   help="offscreen surface size for --render and --screenshot (default 1280x720)")
+    return parser
+
+
+def replay_files(files: Sequence[str], *, render: bool = False,
+                 screenshots: Sequence[tuple[int, str]] = (), check: bool = False,
+                 update: bool = False, size: tuple[int, int] = (1280, 720)) -> int:
+    """Run each replay, print one line for it, and return the exit status."""
+    status = 0
+    for path in files:
+        try:
+            replay = rp.load(path, lookup)
+            for tick, _ in screenshots:
+                if tick > replay.ticks:
+                    raise rp.ReplayError(f"{path}: --screenshot tick {tick} is beyond the"
+                                         f" replay's {replay.ticks} ticks")
+        except rp.ReplayError as exc:
+            print(exc, file=sys.stderr, flush=True)
+            status = 2
+            continue
+        result = rp.run(replay, lookup, render=render, size=size, screenshots=dict(screenshots))
+        if update:
+            replay.expect = rp.expect_from(result)
+            Path(path).write_text(replay.dumps(), encoding="utf-8")
+            verdict = "updated"
+        elif replay.expect is None:
+            verdict = "MISMATCH (no expect block)" if check else "ok (no expect)"
+        else:
+            problem = rp.first_mismatch(replay.expect, result)
+            verdict = "ok" if problem is None else f"MISMATCH {problem}"
+        if verdict.startswith("MISMATCH"):
+            status = max(status, 1)
+        print(f"{path}  {replay.game}  {result.ticks} ticks  {result.wall_s:.3f} s  "
+              f"{result.times_real_time:.0f}x real time  {json.dumps(result.summary)}  {verdict}",
+              flush=True)
+    return status
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    if args.command == "list":
+        for name, (game_cls, _) in GAMES.items():
+            print(f"{name}\t{game_cls.description}")
+        return 0
+    if args.command == "replay":
+        os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+        os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+        return replay_files(args.files, render=args.render, screenshots=args.screenshot,
+                            check=args.check, update=args.update, size=args.size)
+    from .engine import app
+
+    if args.command == "play":
+        app.play(GAMES[args.game], seed=args.seed, record=args.record, size=args.size)
+        return 0
+    app.launcher(GAMES, size=args.size)
+    return 0

@@ -1,0 +1,281 @@
+"""The window: play one game with the standard keys, and the launcher that lists them all.
+
+This is the only place that reads the wall clock (to know how long a frame
+took) and pygame events; it hands the game commands, tick by tick.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from pathlib import Path
+
+import pygame
+
+from . import widgets as w
+from .assets import Sounds
+from .commands import RESTART, Command, CommandSpec
+from .game import Game, View
+from .loop import FixedLoop, Session
+from .replay import Replay, RunResult, expect_from
+
+STANDARD_KEYS = (
+    ("F1 / H", "show or hide this help"),
+    ("P", "pause"),
+    ("O", "one tick while paused"),
+    ("[ / ]", "slower / faster (0.25x to 4x)"),
+    ("R", "restart with the same seed"),
+    ("F12", "screenshot into screenshots/"),
+    ("Esc", "back to the launcher (or quit)"),
+)
+FPS_CAP = 120
+GameClasses = tuple[type[Game], type[View]]
+
+
+class Bindings:
+    """Default keys of a game's commands: key name -> the commands it sends."""
+
+    def __init__(self, specs: tuple[CommandSpec, ...]) -> None:
+        self.down: dict[str, list[Command]] = {}
+        self.up: dict[str, list[Command]] = {}
+        for spec in specs:
+            for key in spec.keys:
+                if spec.kind == "press":
+                    self.down.setdefault(key, []).append((spec.name, None))
+                elif spec.kind == "hold":
+                    self.down.setdefault(key, []).append((spec.name, True))
+                    self.up.setdefault(key, []).append((spec.name, False))
+            for key, value in spec.key_values:
+                self.down.setdefault(key, []).append((spec.name, spec.check(value)))
+
+
+def help_rows(game_cls: type[Game]) -> list[tuple[str, str]]:
+    rows = [(spec.key_help() or "mouse", spec.help) for spec in game_cls.commands
+            if spec.keys or spec.key_values or spec.kind == "value"]
+    merged: list[tuple[str, str]] = []
+    for keys, text in rows:  # the value commands set by the mouse share one row
+        if keys == "mouse" and merged and merged[-1][0] == "mouse":
+            merged[-1] = ("mouse", merged[-1][1] + "; " + text)
+        else:
+            merged.append((keys, text))
+    return merged
+
+
+def draw_help(surface: pygame.Surface, game_cls: type[Game]) -> None:
+    """The help overlay: the game's controls, then the standard keys."""
+    shade = pygame.Surface(surface.get_size(), pygame.SRCALPHA)
+    shade.fill((0, 0, 0, 150))
+    surface.blit(shade, (0, 0))
+    rows = [("", game_cls.description), ("", ""), *help_rows(game_cls), ("", ""),
+            *STANDARD_KEYS]
+    center = (surface.get_width() // 2, surface.get_height() // 2)
+    w.table(surface, rows, center, 18, title=f"{game_cls.title}: keys")
+
+
+def _status(surface: pygame.Surface, loop: FixedLoop) -> None:
+    tags = []
+    if loop.paused:
+        tags.append("PAUSED (P resumes, O steps)")
+    if loop.speed != 1.0:
+        tags.append(f"speed {loop.speed:g}x")
+    if tags:
+        w.text(surface, "   ".join(tags), (surface.get_width() // 2, 8), 20, w.ACCENT,
+               anchor="midtop", bold=True)
+
+
+def _screenshot(surface: pygame.Surface, game_name: str) -> Path:
+    folder = Path("screenshots")
+    folder.mkdir(exist_ok=True)
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    path = folder / f"{game_name}-{stamp}.png"
+    n = 1
+    while path.exists():
+        n += 1
+        path = folder / f"{game_name}-{stamp}-{n}.png"
+    pygame.image.save(surface, str(path))
+    return path
+
+
+def open_window(size: tuple[int, int], title: str) -> pygame.Surface:
+    pygame.init()
+    pygame.display.set_caption(title)
+    return pygame.display.set_mode(size, pygame.RESIZABLE)
+
+
+def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | None = None,
+         record: str | None = None, size: tuple[int, int] = (1280, 720),
+         from_launcher: bool = False, max_frames: int | None = None) -> str:
+    """Play in a window until Esc or the window closes; return "back" or "quit".
+
+    With ``record``, write the replay there on the way out, with its
+    ``expect`` filled in from the run. ``max_frames`` ends the session after
+    that many frames (for tests).
+    """
+    game_cls, view_cls = classes
+    game = game_cls(settings)
+    session = Session(game, seed)
+    view = view_cls(game)
+    screen = (pygame.display.get_surface() if from_launcher and pygame.display.get_surface()
+              else open_window(size, f"{game_cls.title} - physics games"))
+    pygame.display.set_caption(f"{game_cls.title} - physics games")
+    bindings = Bindings(game_cls.commands)
+    loop = FixedLoop(game_cls.dt)
+    sounds = Sounds()
+    clock = pygame.time.Clock()
+    show_help = False
+    outcome = ""
+    frames = 0
+
+    def push(command: Command) -> None:
+        spec = RESTART if command[0] == RESTART.name else game_cls.spec(command[0])
+        if spec is not None:
+            session.push((command[0], spec.check(command[1])))
+
+    clock.tick()
+    while not outcome:
+        seconds = clock.tick(FPS_CAP) / 1000.0
+        for event in pygame.event.get():
+            if event.type == pygame.QUIT:
+                outcome = "quit"
+            elif event.type == pygame.KEYDOWN:
+                key = pygame.key.name(event.key)
+                if key in ("f1", "h"):
+                    show_help = not show_help
+                elif key == "escape":
+                    outcome = "back" if from_launcher else "quit"
+                elif key == "p":
+                    loop.paused = not loop.paused
+                elif key == "o" and loop.paused:
+                    session.tick()
+                elif key == "[":
+                    loop.slower()
+                elif key == "]":
+                    loop.faster()
+                elif key == "f12":
+                    print(f"screenshot: {_screenshot(screen, game_cls.name)}", flush=True)
+                elif key == "r":
+                    push((RESTART.name, None))
+                else:
+                    for command in bindings.down.get(key, []):
+                        push(command)
+            elif event.type == pygame.KEYUP:
+                for command in bindings.up.get(pygame.key.name(event.key), []):
+                    push(command)
+            elif event.type in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEBUTTONUP,
+                                pygame.MOUSEMOTION):
+                for command in view.mouse_commands(event, screen):
+                    push(command)
+        happened: list[str] = []
+        for _ in range(loop.frame(seconds)):
+            session.tick()
+            happened += game.events
+        for name in happened:
+            sounds.play(name)
+        screen = pygame.display.get_surface()
+        view.draw(screen, loop.alpha)
+        _status(screen, loop)
+        if show_help:
+            draw_help(screen, game_cls)
+        pygame.display.flip()
+        frames += 1
+        if max_frames is not None and frames >= max_frames:
+            outcome = "quit"
+    if record:
+        result = RunResult(game.summary(), game.digest(), session.ticks, 0.0,
+                           session.ticks * game.dt)
+        replay = Replay(game_cls.name, seed, session.ticks,
+                        [(t, n, v) for t, n, v in session.log],  # type: ignore[misc]
+                        dict(settings or {}), expect_from(result))
+        Path(record).write_text(replay.dumps(), encoding="utf-8")
+        print(f"recorded {session.ticks} ticks to {record}", flush=True)
+    return outcome
+
+
+# --- the launcher -----------------------------------------------------------------------
+
+
+def thumbnail(classes: GameClasses, size: tuple[int, int] = (256, 144)) -> pygame.Surface:
+    """A small picture of a game: its view after a short scripted demo."""
+    game_cls, view_cls = classes
+    game = game_cls()
+    session = Session(game, 0)
+    fire = next((s.name for s in game_cls.commands if s.kind == "press"), None)
+    if fire is not None:
+        session.tick([(fire, None)])
+    for _ in range(30):
+        session.tick([])
+    big = pygame.Surface((size[0] * 4, size[1] * 4))
+    view_cls(game).draw(big, 1.0)
+    return pygame.transform.smoothscale(big, size)
+
+
+def row_rects(surface: pygame.Surface, count: int) -> list[pygame.Rect]:
+    width = min(surface.get_width() - 80, 900)
+    left = (surface.get_width() - width) // 2
+    return [pygame.Rect(left, 130 + i * 170, width, 160) for i in range(count)]
+
+
+def draw_launcher(surface: pygame.Surface, games: Mapping[str, GameClasses],
+                  thumbnails: Mapping[str, pygame.Surface], selected: int) -> None:
+    surface.fill((18, 22, 30))
+    w.text(surface, "Physics games", (surface.get_width() // 2, 40), 44, w.ACCENT, "midtop", True)
+    w.text(surface, "the models of Physics for Game Programmers, played",
+           (surface.get_width() // 2, 88), 20, anchor="midtop")
+    for i, ((name, (game_cls, _)), rect) in enumerate(
+            zip(games.items(), row_rects(surface, len(games)), strict=True)):
+        chosen = i == selected
+        pygame.draw.rect(surface, (45, 55, 75) if chosen else (28, 33, 45), rect, border_radius=8)
+        if chosen:
+            pygame.draw.rect(surface, w.ACCENT, rect, 2, border_radius=8)
+        thumb = thumbnails.get(name)
+        if thumb is not None:
+            surface.blit(thumb, (rect.left + 8, rect.top + 8))
+        x = rect.left + 280
+        w.text(surface, game_cls.title, (x, rect.top + 20), 30, w.WHITE, bold=True)
+        w.text(surface, game_cls.description, (x, rect.top + 62), 18)
+        w.text(surface, f"python -m games play {name}", (x, rect.top + 92), 16, (150, 160, 180))
+    w.text(surface, "Up/Down or mouse to choose, Enter or click to play, Esc to quit",
+           (surface.get_width() // 2, surface.get_height() - 16), 18, anchor="midbottom")
+
+
+def launcher(games: Mapping[str, GameClasses], size: tuple[int, int] = (1280, 720),
+             max_frames: int | None = None) -> None:
+    """The window that lists every game; returns when the player quits."""
+    screen = open_window(size, "Physics games")
+    thumbnails = {name: thumbnail(classes) for name, classes in games.items()}
+    names = list(games)
+    selected = 0
+    clock = pygame.time.Clock()
+    frames = 0
+    while True:
+        clock.tick(60)
+        chosen: str | None = None
+        for event in pygame.event.get():
+            if event.type == pygame.QUIT:
+                return
+            if event.type == pygame.KEYDOWN:
+                key = pygame.key.name(event.key)
+                if key == "escape":
+                    return
+                if key == "up":
+                    selected = (selected - 1) % len(names)
+                elif key == "down":
+                    selected = (selected + 1) % len(names)
+                elif key in ("return", "enter", "space"):
+                    chosen = names[selected]
+            elif event.type in (pygame.MOUSEMOTION, pygame.MOUSEBUTTONDOWN):
+                for i, rect in enumerate(row_rects(screen, len(names))):
+                    if rect.collidepoint(event.pos):
+                        selected = i
+                        if event.type == pygame.MOUSEBUTTONDOWN and event.button == 1:
+                            chosen = names[i]
+        if chosen is not None:
+            if play(games[chosen], from_launcher=True, size=screen.get_size()) == "quit":
+                return
+            pygame.display.set_caption("Physics games")
+        screen = pygame.display.get_surface()
+        draw_launcher(screen, games, thumbnails, selected)
+        pygame.display.flip()
+        frames += 1
+        if max_frames is not None and frames >= max_frames:
+            return

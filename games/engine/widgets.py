@@ -1,0 +1,197 @@
+"""Drawing helpers shared by the views: HUD panels, a live line plot, trails and
+fading ghost trails, vector arrows, a power meter and a message banner.
+
+They draw onto any ``pygame.Surface``; none of them reads the clock.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import pygame
+
+from .assets import font
+from .camera import Camera
+
+Color = tuple[int, int, int]
+WHITE: Color = (240, 240, 240)
+BLACK: Color = (15, 15, 20)
+PANEL: Color = (20, 24, 32)
+ACCENT: Color = (255, 200, 60)
+
+
+def text(surface: pygame.Surface, message: str, pos: tuple[float, float], size: int = 18,
+         color: Color = WHITE, anchor: str = "topleft", bold: bool = False) -> pygame.Rect:
+    """Draw one line of text; ``anchor`` is a pygame.Rect attribute name ("center"...)."""
+    image = font(size, bold).render(message, True, color)
+    rect = image.get_rect(**{anchor: (round(pos[0]), round(pos[1]))})
+    surface.blit(image, rect)
+    return rect
+
+
+def panel_size(lines: Sequence[str], size: int = 17, title: str | None = None) -> tuple[int, int]:
+    """Width and height in pixels of the :func:`panel` these lines would make."""
+    f = font(size)
+    rows = ([title] if title else []) + list(lines)
+    width = max((f.size(r)[0] for r in rows), default=0) + 16
+    return width, f.get_linesize() * len(rows) + 10
+
+
+def panel(surface: pygame.Surface, lines: Sequence[str], pos: tuple[int, int], size: int = 17,
+          title: str | None = None, alpha: int = 190) -> pygame.Rect:
+    """A translucent box of text lines (units belong in the lines) at ``pos`` (top-left)."""
+    w, h = panel_size(lines, size, title)
+    box = pygame.Surface((w, h), pygame.SRCALPHA)
+    box.fill((*PANEL, alpha))
+    surface.blit(box, pos)
+    y = pos[1] + 5
+    line_h = font(size).get_linesize()
+    for i, row in enumerate(([title] if title else []) + list(lines)):
+        heading = bool(title) and i == 0
+        text(surface, row, (pos[0] + 8, y), size, ACCENT if heading else WHITE, bold=heading)
+        y += line_h
+    return pygame.Rect(pos, (w, h))
+
+
+def table(surface: pygame.Surface, rows: Sequence[tuple[str, str]], center: tuple[int, int],
+          size: int = 18, title: str | None = None, alpha: int = 235) -> pygame.Rect:
+    """A two-column panel (keys right-aligned, text left-aligned) centred on ``center``."""
+    f = font(size)
+    line_h = f.get_linesize()
+    key_w = max((f.size(k)[0] for k, _ in rows), default=0)
+    text_w = max((f.size(t)[0] for _, t in rows), default=0)
+    width = max(key_w + 24 + text_w, f.size(title or "")[0]) + 24
+    height = line_h * (len(rows) + (1 if title else 0)) + 16
+    box = pygame.Rect(0, 0, width, height)
+    box.center = center
+    shade = pygame.Surface(box.size, pygame.SRCALPHA)
+    shade.fill((*PANEL, alpha))
+    surface.blit(shade, box)
+    y = box.top + 8
+    if title:
+        text(surface, title, (box.left + 12, y), size, ACCENT, bold=True)
+        y += line_h
+    for key, line in rows:
+        if key:
+            text(surface, key, (box.left + 12 + key_w, y), size, ACCENT, anchor="topright")
+        text(surface, line, (box.left + 12 + key_w + (24 if key else -key_w), y), size)
+        y += line_h
+    return box
+
+
+def arrow(surface: pygame.Surface, start: tuple[float, float], end: tuple[float, float],
+          color: Color = ACCENT, width: int = 3, head: float = 10.0) -> None:
+    """A straight arrow from ``start`` to ``end`` (screen pixels)."""
+    dx, dy = end[0] - start[0], end[1] - start[1]
+    length = math.hypot(dx, dy)
+    if length < 1.0:
+        return
+    pygame.draw.line(surface, color, start, end, width)
+    ux, uy = dx / length, dy / length
+    h = min(head, length * 0.6)
+    left = (end[0] - h * ux + 0.5 * h * uy, end[1] - h * uy - 0.5 * h * ux)
+    right = (end[0] - h * ux - 0.5 * h * uy, end[1] - h * uy + 0.5 * h * ux)
+    pygame.draw.polygon(surface, color, [end, left, right])
+
+
+def power_meter(surface: pygame.Surface, rect: pygame.Rect, fraction: float,
+                label: str = "", marker: float | None = None) -> None:
+    """A horizontal bar filled to ``fraction`` in [0, 1]; an optional marker line."""
+    fraction = min(max(fraction, 0.0), 1.0)
+    pygame.draw.rect(surface, PANEL, rect, border_radius=4)
+    fill = rect.inflate(-4, -4)
+    fill.width = round(fill.width * fraction)
+    r = round(80 + 175 * fraction)
+    g = round(220 - 140 * fraction)
+    pygame.draw.rect(surface, (r, g, 60), fill, border_radius=3)
+    pygame.draw.rect(surface, WHITE, rect, 1, border_radius=4)
+    if marker is not None:
+        x = rect.left + 2 + round((rect.width - 4) * min(max(marker, 0.0), 1.0))
+        pygame.draw.line(surface, WHITE, (x, rect.top - 3), (x, rect.bottom + 3), 2)
+    if label:
+        text(surface, label, (rect.left, rect.top - 4), 16, anchor="bottomleft")
+
+
+def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int = 40,
+           color: Color = ACCENT) -> None:
+    """A centred message across the upper third; ``fade`` in [0, 1] sets its opacity."""
+    if not message or fade <= 0:
+        return
+    image = font(size, True).render(message, True, color)
+    pad = 14
+    box = pygame.Surface((image.get_width() + 2 * pad, image.get_height() + 2 * pad),
+                         pygame.SRCALPHA)
+    box.fill((*PANEL, round(200 * min(fade, 1.0))))
+    image.set_alpha(round(255 * min(fade, 1.0)))
+    box.blit(image, (pad, pad))
+    surface.blit(box, box.get_rect(center=(surface.get_width() // 2,
+                                           surface.get_height() // 3)))
+
+
+@dataclass
+class GhostTrails:
+    """The current trail plus the last ``keep`` finished ones, drawn fading with age."""
+
+    keep: int = 5
+    current: list[tuple[float, float]] = field(default_factory=list)
+    ghosts: deque[list[tuple[float, float]]] = field(default_factory=deque)
+
+    def finish(self) -> None:
+        """Move the current trail to the ghosts (oldest dropped beyond ``keep``)."""
+        if len(self.current) > 1:
+            self.ghosts.append(self.current)
+            while len(self.ghosts) > self.keep:
+                self.ghosts.popleft()
+        self.current = []
+
+    def draw(self, surface: pygame.Surface, camera: Camera, color: Color = WHITE,
+             ghost_color: Color = (120, 160, 220)) -> None:
+        background = surface.get_at((camera.rect.left + 1, camera.rect.top + 1))[:3]
+        n = len(self.ghosts)
+        for age, trail in enumerate(reversed(self.ghosts)):
+            fade = 0.75 * (1 - age / (n + 1))
+            c = tuple(round(b + (g - b) * fade) for g, b in zip(ghost_color, background,
+                                                                 strict=True))
+            pygame.draw.lines(surface, c, False, camera.points(trail), 2)
+        if len(self.current) > 1:
+            pygame.draw.lines(surface, color, False, camera.points(self.current), 2)
+
+
+@dataclass
+class LinePlot:
+    """A live time series in a box, autoscaled, newest ``capacity`` samples."""
+
+    title: str
+    unit: str
+    capacity: int = 300
+    values: deque[float] = field(default_factory=deque)
+
+    def add(self, value: float) -> None:
+        self.values.append(value)
+        while len(self.values) > self.capacity:
+            self.values.popleft()
+
+    def clear(self) -> None:
+        self.values.clear()
+
+    def draw(self, surface: pygame.Surface, rect: pygame.Rect,
+             color: Color = (120, 220, 140)) -> None:
+        box = pygame.Surface(rect.size, pygame.SRCALPHA)
+        box.fill((*PANEL, 190))
+        surface.blit(box, rect)
+        pygame.draw.rect(surface, (90, 90, 110), rect, 1)
+        latest = f"{self.values[-1]:.1f} {self.unit}" if self.values else "-"
+        text(surface, f"{self.title}: {latest}", (rect.left + 6, rect.top + 3), 15)
+        if len(self.values) < 2:
+            return
+        lo, hi = min(self.values), max(self.values)
+        if hi - lo < 1e-9:
+            lo, hi = lo - 1, hi + 1
+        inner = rect.inflate(-12, -26).move(0, 9)
+        step = inner.width / (self.capacity - 1)
+        pts = [(inner.left + i * step, inner.bottom - (v - lo) / (hi - lo) * inner.height)
+               for i, v in enumerate(self.values)]
+        pygame.draw.lines(surface, color, False, pts, 2)

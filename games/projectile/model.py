@@ -1,0 +1,266 @@
+"""Projectile range: the rules of the book's GolfGame 1-4 as one game.
+
+Chapter 5 of *Physics for Game Programmers* builds four golf games, each
+adding a force: gravity only, + drag, + wind, + spin (Magnus). Here the
+player aims (elevation, azimuth, speed; for the wind and spin models also
+the wind and the tilt of the spin axis) and fires at a target whose
+distance comes from the seed. Keys 1-4 switch the model live, even with the
+ball in the air. A shot lands *on target* within 10 m of the flag (the
+book's green test, with ``abs(y)`` instead of its ``y < 10`` bug). The score
+is the number of shots each target took.
+
+The tick is the book's 0.07 s; the ball flies on ``physics.projectile``
+with RK4, and its landing and apex are located between ticks (cubic
+Hermite), so the carry does not depend on where a tick happens to fall.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from collections.abc import Mapping, Sequence
+from typing import ClassVar
+
+import numpy as np
+
+from games.engine.commands import Command, CommandSpec
+from games.engine.game import Game, Setting
+from physics.ode import FloatArray, locate_crossing
+from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, state
+
+MODEL_NAMES = {1: "gravity only", 2: "gravity + drag", 3: "+ wind", 4: "+ spin (Magnus)"}
+TARGET_RADIUS_M = 10.0
+"""A shot within this distance of the flag is on target (the book's green is +/-10 m)."""
+MAX_FLIGHT_S = 60.0
+"""A ball still up after this long is lost."""
+KEEP_TRAILS = 5
+
+ANGLE_RANGE = (0.0, 89.0)
+SPEED_RANGE = (5.0, 80.0)
+AZIMUTH_RANGE = (-30.0, 30.0)
+WIND_RANGE = (-20.0, 20.0)
+TILT_RANGE = (-60.0, 60.0)
+
+# Rates of the held controls, per second of game time.
+RATES = {
+    "aim_up": ("angle_deg", 20.0), "aim_down": ("angle_deg", -20.0),
+    "power_up": ("speed_mps", 12.0), "power_down": ("speed_mps", -12.0),
+    "aim_left": ("azimuth_deg", 8.0), "aim_right": ("azimuth_deg", -8.0),
+    "wind_up": ("wind_mps", 4.0), "wind_down": ("wind_mps", -4.0),
+    "spin_right": ("tilt_deg", 25.0), "spin_left": ("tilt_deg", -25.0),
+}
+LIMITS = {"angle_deg": ANGLE_RANGE, "speed_mps": SPEED_RANGE, "azimuth_deg": AZIMUTH_RANGE,
+          "wind_mps": WIND_RANGE, "tilt_deg": TILT_RANGE}
+
+
+def _hold(name: str, help_text: str, key: str) -> CommandSpec:
+    return CommandSpec(name, "hold", help_text, (key,))
+
+
+class ProjectileRange(Game):
+    name = "projectile"
+    title = "Projectile range"
+    description = "The book's GolfGame 1-4: hit the target with gravity, drag, wind and spin"
+    dt = 0.07
+    commands = (
+        _hold("aim_up", "raise the launch angle", "up"),
+        _hold("aim_down", "lower the launch angle", "down"),
+        _hold("power_up", "more launch speed", "right"),
+        _hold("power_down", "less launch speed", "left"),
+        _hold("aim_left", "aim left (toward +y)", "a"),
+        _hold("aim_right", "aim right (toward -y)", "d"),
+        _hold("wind_up", "more tailwind (models 3 and 4)", "w"),
+        _hold("wind_down", "more headwind (models 3 and 4)", "s"),
+        _hold("spin_left", "tilt the spin axis: curve left (model 4)", "q"),
+        _hold("spin_right", "tilt the spin axis: curve right (model 4)", "e"),
+        CommandSpec("fire", "press", "launch the ball", ("space", "return")),
+        CommandSpec("model", "value", "physics: 1 gravity, 2 + drag, 3 + wind, 4 + spin",
+                    key_values=(("1", 1), ("2", 2), ("3", 3), ("4", 4)), low=1, high=4,
+                    integer=True),
+        CommandSpec("angle", "value", "launch angle, deg (mouse drag)", low=ANGLE_RANGE[0],
+                    high=ANGLE_RANGE[1]),
+        CommandSpec("speed", "value", "launch speed, m/s (mouse drag)", low=SPEED_RANGE[0],
+                    high=SPEED_RANGE[1]),
+    )
+    defaults: ClassVar[Mapping[str, Setting]] = {
+        "model": 1, "target_min_m": 80.0, "target_max_m": 200.0}
+
+    def __init__(self, settings: dict[str, object] | None = None) -> None:
+        super().__init__(settings)
+        model = self.settings["model"]
+        lo, hi = self.settings["target_min_m"], self.settings["target_max_m"]
+        if not (isinstance(model, int) and 1 <= model <= 4):
+            raise ValueError(f"setting 'model' must be 1, 2, 3 or 4, got {model!r}")
+        assert isinstance(lo, float) and isinstance(hi, float)
+        if not (20.0 <= lo <= hi <= 400.0):
+            raise ValueError(f"target_min_m/target_max_m must satisfy 20 <= min <= max <= 400,"
+                             f" got {lo!r}, {hi!r}")
+        self.reset(0)
+
+    # --- state -------------------------------------------------------------------
+    def reset(self, seed: int) -> None:
+        self.seed = seed
+        self.rng = random.Random(seed)
+        self.level = int(self.settings["model"])  # type: ignore[call-overload]
+        self.angle_deg = 45.0
+        self.speed_mps = 40.0
+        self.azimuth_deg = 0.0
+        self.tilt_deg = 0.0
+        self.holds: set[str] = set()
+        self.ticks = 0
+        self.total_shots = 0
+        self.shots = 0
+        self.holes: list[int] = []
+        self.last_shot: dict[str, object] | None = None
+        self.ticks_since_landing = -1
+        self.trail: list[tuple[float, float, float]] = []
+        self.trails: list[list[tuple[float, float, float]]] = []
+        self._ball: FloatArray | None = None
+        self._prev_ball: FloatArray | None = None
+        self._flight_t = 0.0
+        self._apex = 0.0
+        self._launch: dict[str, object] = {}
+        self.events = []
+        self._new_target()
+
+    def _new_target(self) -> None:
+        lo, hi = self.settings["target_min_m"], self.settings["target_max_m"]
+        assert isinstance(lo, float) and isinstance(hi, float)
+        self.target_m = round(self.rng.uniform(lo, hi), 1)
+        self.wind_mps = round(self.rng.uniform(-10.0, 10.0) * 2) / 2
+
+    @property
+    def flying(self) -> bool:
+        return self._ball is not None
+
+    def ball_position(self, alpha: float = 1.0) -> tuple[float, float, float] | None:
+        """Ball (x, y, z) in m, interpolated ``alpha`` of the way from the previous tick."""
+        if self._ball is None:
+            return None
+        q, p = self._ball, self._prev_ball if self._prev_ball is not None else self._ball
+        return tuple(float(p[i] + (q[i] - p[i]) * alpha) for i in (X, Y, Z))  # type: ignore[return-value]
+
+    def physics(self) -> Projectile:
+        """The model the ball flies with at the current level."""
+        if self.level == 1:
+            return Projectile()
+        wind = (self.wind_mps, 0.0) if self.level >= 3 else (0.0, 0.0)
+        spin = None
+        if self.level == 4:
+            tilt = math.radians(self.tilt_deg)
+            spin = Spin(axis=(0.0, math.cos(tilt), math.sin(tilt)))
+        return Projectile(drag=Drag(), wind=wind, spin=spin)
+
+    def launch_velocity(self) -> tuple[float, float, float]:
+        el, az = math.radians(self.angle_deg), math.radians(self.azimuth_deg)
+        v = self.speed_mps
+        return (v * math.cos(el) * math.cos(az), v * math.cos(el) * math.sin(az), v * math.sin(el))
+
+    # --- rules -------------------------------------------------------------------
+    def step(self, commands: Sequence[Command], dt: float) -> None:
+        self.events = []
+        for name, value in commands:
+            self._apply(name, value)
+        for hold in sorted(self.holds):
+            attr, rate = RATES[hold]
+            lo, hi = LIMITS[attr]
+            setattr(self, attr, min(max(getattr(self, attr) + rate * dt, lo), hi))
+        if self._ball is not None:
+            self._fly(dt)
+        elif self.ticks_since_landing >= 0:
+            self.ticks_since_landing += 1
+        self.ticks += 1
+
+    def _apply(self, name: str, value: object) -> None:
+        if name in RATES:
+            if value:
+                self.holds.add(name)
+            else:
+                self.holds.discard(name)
+        elif name == "fire":
+            if self._ball is None:
+                self._fire()
+        elif name == "model":
+            assert isinstance(value, int)
+            self.level = value
+        elif name == "angle":
+            assert isinstance(value, float)
+            self.angle_deg = value
+        elif name == "speed":
+            assert isinstance(value, float)
+            self.speed_mps = value
+
+    def _fire(self) -> None:
+        self._ball = state((0.0, 0.0, 0.0), self.launch_velocity())
+        self._prev_ball = self._ball
+        self._flight_t = 0.0
+        self._apex = 0.0
+        self.trail = [(0.0, 0.0, 0.0)]
+        self.shots += 1
+        self.total_shots += 1
+        self._launch = {"model": self.level, "angle_deg": self.angle_deg,
+                        "speed_mps": self.speed_mps, "azimuth_deg": self.azimuth_deg,
+                        "wind_mps": self.wind_mps if self.level >= 3 else 0.0,
+                        "tilt_deg": self.tilt_deg if self.level == 4 else 0.0}
+        self.events.append("fire")
+
+    def _fly(self, dt: float) -> None:
+        model = self.physics()
+        prev = self._ball
+        assert prev is not None
+        q = model.step(self._flight_t, prev, dt)
+        t0, t1 = self._flight_t, self._flight_t + dt
+        self._prev_ball, self._ball, self._flight_t = prev, q, t1
+        self._apex = max(self._apex, float(q[Z]))
+        if prev[VZ] > 0.0 >= q[VZ]:
+            _, top = locate_crossing(model.rhs, t0, prev, t1, q, VZ, 0.0)
+            self._apex = max(self._apex, float(top[Z]))
+        if q[Z] <= 0.0:
+            t_land, landing = locate_crossing(model.rhs, t0, prev, t1, q, Z, 0.0)
+            self._land(landing, t_land, lost=False)
+        elif t1 >= MAX_FLIGHT_S:
+            self._land(q, t1, lost=True)
+        else:
+            self.trail.append((float(q[X]), float(q[Y]), float(q[Z])))
+
+    def _land(self, q: FloatArray, t: float, lost: bool) -> None:
+        x, y = float(q[X]), float(q[Y])
+        self.trail.append((x, y, max(float(q[Z]), 0.0)))
+        miss = math.hypot(x - self.target_m, y)
+        hit = not lost and miss <= TARGET_RADIUS_M
+        speed = float(np.sqrt(q[VX] ** 2 + q[VY] ** 2 + q[VZ] ** 2))
+        self.last_shot = {**self._launch, "carry_m": x, "lateral_m": y, "flight_time_s": t,
+                          "apex_m": self._apex, "landing_speed_mps": speed, "miss_m": miss,
+                          "target_m": self.target_m, "hit": hit, "lost": lost}
+        self.trails.append(self.trail)
+        del self.trails[:-KEEP_TRAILS]
+        self._ball = self._prev_ball = None
+        self.ticks_since_landing = 0
+        self.events.append("land")
+        if hit:
+            self.events.append("hit")
+            self.holes.append(self.shots)
+            self.shots = 0
+            self.trails = []
+            self._new_target()
+
+    # --- outcome -----------------------------------------------------------------
+    def summary(self) -> dict[str, object]:
+        return {
+            "model": self.level,
+            "target_m": self.target_m,
+            "wind_mps": self.wind_mps,
+            "targets_hit": len(self.holes),
+            "shots_per_target": list(self.holes),
+            "shots_at_current_target": self.shots,
+            "total_shots": self.total_shots,
+            "last_shot": dict(self.last_shot) if self.last_shot else None,
+        }
+
+    def state_values(self) -> list[float]:
+        ball = self._ball.tolist() if self._ball is not None else [0.0] * 6
+        holds = sum(1 << i for i, name in enumerate(sorted(RATES)) if name in self.holds)
+        return [float(self.ticks), float(self.level), self.angle_deg, self.speed_mps,
+                self.azimuth_deg, self.wind_mps, self.tilt_deg, self.target_m,
+                float(self.shots), float(self.total_shots), float(len(self.holes)),
+                float(self.flying), self._flight_t, self._apex, float(holds), *ball]

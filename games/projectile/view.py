@@ -1,0 +1,199 @@
+"""Projectile range, drawn: side view (x-z) with a top-view inset (x-y), HUD, ghosts."""
+
+from __future__ import annotations
+
+import math
+
+import pygame
+
+from games.engine import widgets as w
+from games.engine.camera import Camera
+from games.engine.commands import Command
+from games.engine.game import View
+
+from .model import MODEL_NAMES, SPEED_RANGE, TARGET_RADIUS_M, ProjectileRange
+
+SKY_TOP = (70, 120, 190)
+SKY_BOTTOM = (170, 205, 235)
+GRASS = (60, 130, 60)
+GRASS_DARK = (40, 95, 45)
+TARGET = (230, 80, 70)
+BALL = (250, 250, 250)
+BANNER_TICKS = 40  # about 2.8 s of game time
+
+
+class ProjectileView(View):
+    game: ProjectileRange
+
+    def __init__(self, game: ProjectileRange) -> None:
+        super().__init__(game)
+        self.side: Camera | None = None
+        self._sky: pygame.Surface | None = None
+        self._dragging = False
+
+    # --- cameras -----------------------------------------------------------------
+    def _extent(self) -> tuple[float, float]:
+        g = self.game
+        right = g.target_m + 40.0
+        top = 50.0
+        for trail in [*g.trails, g.trail]:
+            for x, _, z in trail:
+                right = max(right, x + 20.0)
+                top = max(top, z * 1.15)
+        return right, top
+
+    def _sky_for(self, size: tuple[int, int]) -> pygame.Surface:
+        if self._sky is None or self._sky.get_size() != size:
+            sky = pygame.Surface(size)
+            h = max(size[1] - 1, 1)
+            for y in range(size[1]):
+                f = y / h
+                c = tuple(round(a + (b - a) * f) for a, b in zip(SKY_TOP, SKY_BOTTOM, strict=True))
+                pygame.draw.line(sky, c, (0, y), (size[0], y))
+            self._sky = sky
+        return self._sky
+
+    # --- drawing -----------------------------------------------------------------
+    def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        g = self.game
+        width, height = surface.get_size()
+        surface.blit(self._sky_for((width, height)), (0, 0))
+        ground_px = round(height * 0.82)
+        right, top = self._extent()
+        scene = pygame.Rect(0, 0, width, ground_px)
+        scale = min(width / (right + 15.0), ground_px * 0.9 / top)
+        cam = Camera(scene, scale)
+        cam.center = (-8.0 + scene.width / scale / 2, scene.height / scale / 2)
+        self.side = cam
+        pygame.draw.rect(surface, GRASS, (0, ground_px, width, height - ground_px))
+        # target band on the ground and the flag
+        x0, _ = cam.to_screen(g.target_m - TARGET_RADIUS_M, 0.0)
+        x1, _ = cam.to_screen(g.target_m + TARGET_RADIUS_M, 0.0)
+        pygame.draw.rect(surface, (90, 180, 90), (x0, ground_px, x1 - x0, 6))
+        fx, fy = cam.to_screen(g.target_m, 0.0)
+        pygame.draw.line(surface, (230, 230, 230), (fx, fy), (fx, fy - 45), 3)
+        pygame.draw.polygon(surface, TARGET, [(fx, fy - 45), (fx + 24, fy - 38), (fx, fy - 31)])
+        # distance marks every 50 m
+        for mark in range(50, int(right) + 1, 50):
+            mx, my = cam.to_screen(float(mark), 0.0)
+            pygame.draw.line(surface, GRASS_DARK, (mx, my), (mx, my + 10), 2)
+            w.text(surface, f"{mark} m", (mx, my + 12), 14, anchor="midtop")
+        # trails: this target's earlier shots as ghosts, the current one bright
+        ghosts = w.GhostTrails(keep=len(g.trails))
+        for trail in g.trails:
+            ghosts.current = [(x, z) for x, _, z in trail]
+            ghosts.finish()
+        ghosts.current = [(x, z) for x, _, z in g.trail] if g.flying else []
+        ghosts.draw(surface, cam)
+        # launcher and aim arrow
+        ox, oy = cam.to_screen(0.0, 0.0)
+        pygame.draw.circle(surface, (60, 60, 70), (ox, oy), 9)
+        if not g.flying:
+            length = 30 + 90 * (g.speed_mps - SPEED_RANGE[0]) / (SPEED_RANGE[1] - SPEED_RANGE[0])
+            a = math.radians(g.angle_deg)
+            w.arrow(surface, (ox, oy), (ox + length * math.cos(a), oy - length * math.sin(a)))
+        ball = g.ball_position(alpha)
+        if ball is not None:
+            bx, bz = cam.to_screen(ball[0], ball[2])
+            pygame.draw.circle(surface, BALL, (bx, bz), 6)
+            pygame.draw.circle(surface, (40, 40, 40), (bx, bz), 6, 1)
+        self._inset(surface, pygame.Rect(width - min(360, width // 3) - 12, 12,
+                                         min(360, width // 3), min(160, height // 4)), ball)
+        self._hud(surface, ground_px)
+        if g.ticks_since_landing >= 0 and g.ticks_since_landing < BANNER_TICKS and g.last_shot:
+            fade = 1.0 - g.ticks_since_landing / BANNER_TICKS
+            shot = g.last_shot
+            if shot["hit"]:
+                n = g.holes[-1] if g.holes else 1
+                message = f"On target! {n} shot{'s' if n != 1 else ''}"
+            elif shot["lost"]:
+                message = "Lost in the sky"
+            else:
+                message = f"Missed by {shot['miss_m']:.1f} m"
+            w.banner(surface, message, fade)
+
+    def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
+               ball: tuple[float, float, float] | None) -> None:
+        """Top view (x downrange to the right, +y up): where the shots curve and land."""
+        g = self.game
+        box = pygame.Surface(rect.size, pygame.SRCALPHA)
+        box.fill((30, 70, 35, 215))
+        surface.blit(box, rect)
+        pygame.draw.rect(surface, w.WHITE, rect, 1)
+        right, _ = self._extent()
+        cam = Camera.fit(rect, -10.0, -40.0, right, 40.0, margin=0.02)
+        tx, ty = cam.to_screen(g.target_m, 0.0)
+        pygame.draw.circle(surface, (90, 180, 90), (tx, ty), max(2, TARGET_RADIUS_M * cam.scale))
+        pygame.draw.circle(surface, TARGET, (tx, ty), 3)
+        ox, oy = cam.to_screen(0.0, 0.0)
+        a = math.radians(g.azimuth_deg)
+        w.arrow(surface, (ox, oy), (ox + 40 * math.cos(a), oy - 40 * math.sin(a)), width=2,
+                head=6)
+        for trail in [*g.trails, g.trail] if g.flying else g.trails:
+            if len(trail) > 1:
+                pygame.draw.lines(surface, (200, 220, 255), False,
+                                  cam.points((x, y) for x, y, _ in trail), 1)
+        for trail in g.trails:
+            lx, ly = cam.to_screen(trail[-1][0], trail[-1][1])
+            pygame.draw.circle(surface, BALL, (lx, ly), 3)
+        if ball is not None:
+            bx, by = cam.to_screen(ball[0], ball[1])
+            pygame.draw.circle(surface, BALL, (bx, by), 4)
+        w.text(surface, "top view (x-y)", (rect.left + 6, rect.top + 4), 14)
+
+    def _hud(self, surface: pygame.Surface, ground_px: int) -> None:
+        g = self.game
+        lines = [
+            f"model {g.level}: {MODEL_NAMES[g.level]}   (keys 1-4)",
+            f"angle {g.angle_deg:5.1f} deg   azimuth {g.azimuth_deg:+5.1f} deg",
+            f"speed {g.speed_mps:5.1f} m/s",
+            f"target {g.target_m:.1f} m (radius {TARGET_RADIUS_M:.0f} m)",
+            f"shots {g.shots}   targets hit {len(g.holes)}",
+        ]
+        if g.level >= 3:
+            lines.insert(3, f"wind {g.wind_mps:+5.1f} m/s (+ is a tailwind)")
+        if g.level == 4:
+            lines.insert(4, f"spin 300 rad/s, axis tilt {g.tilt_deg:+5.1f} deg")
+        w.panel(surface, lines, (12, 12), title=ProjectileRange.title)
+        shot = g.last_shot
+        if shot:
+            rows = [
+                f"flight time {shot['flight_time_s']:.2f} s",
+                f"carry {shot['carry_m']:.1f} m   lateral {shot['lateral_m']:+.1f} m",
+                f"apex {shot['apex_m']:.1f} m",
+                f"landing {shot['miss_m']:.1f} m from the flag",
+            ]
+            w.panel(surface, rows, (12, ground_px + 8), 16, title="last shot")
+        width = surface.get_width()
+        meter = pygame.Rect(width - 232, ground_px + 30, 220, 16)
+        fraction = (g.speed_mps - SPEED_RANGE[0]) / (SPEED_RANGE[1] - SPEED_RANGE[0])
+        w.power_meter(surface, meter, fraction, f"launch speed {g.speed_mps:.1f} m/s")
+        if g.level >= 3:
+            cx, cy = width - 122, ground_px + 75
+            wind_px = 6.0 * g.wind_mps
+            w.arrow(surface, (cx - wind_px / 2, cy), (cx + wind_px / 2, cy), (230, 240, 255), 4)
+            w.text(surface, f"wind {g.wind_mps:+.1f} m/s", (cx, cy + 10), 15, anchor="midtop")
+        w.text(surface, "H: help   drag the mouse to aim, release to fire",
+               (width - 12, surface.get_height() - 8), 14, anchor="bottomright")
+
+    # --- mouse -------------------------------------------------------------------
+    def mouse_commands(self, event: pygame.event.Event,
+                       surface: pygame.Surface) -> list[Command]:
+        cam = self.side
+        if cam is None or self.game.flying:
+            self._dragging = False
+            return []
+        if event.type == pygame.MOUSEBUTTONDOWN and event.button == 1:
+            self._dragging = True
+        if event.type in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEMOTION) and self._dragging:
+            ox, oy = cam.to_screen(0.0, 0.0)
+            dx, dy = event.pos[0] - ox, oy - event.pos[1]
+            angle = min(max(math.degrees(math.atan2(dy, max(dx, 1e-6))), 0.0), 89.0)
+            reach = math.hypot(dx, dy) / max(surface.get_height() * 0.5, 1)
+            speed = min(max(SPEED_RANGE[0] + reach * (SPEED_RANGE[1] - SPEED_RANGE[0]),
+                            SPEED_RANGE[0]), SPEED_RANGE[1])
+            return [("angle", round(angle, 2)), ("speed", round(speed, 2))]
+        if event.type == pygame.MOUSEBUTTONUP and event.button == 1 and self._dragging:
+            self._dragging = False
+            return [("fire", None)]
+        return []

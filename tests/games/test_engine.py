@@ -1,0 +1,213 @@
+"""The engine: commands, the fixed-tick loop, determinism, the window and the launcher."""
+
+import math
+import random
+
+import numpy as np
+import pygame
+import pytest
+
+from games.engine import app
+from games.engine import replay as rp
+from games.engine.commands import RESTART, CommandSpec
+from games.engine.game import Game
+from games.engine.headless import init_headless
+from games.engine.loop import MAX_FRAME_S, FixedLoop, Session
+from games.registry import GAMES, lookup
+
+from .conftest import GOLDEN
+
+
+def drive(replay: rp.Replay, frame_times: list[float]) -> str:
+    """Run a replay through the real-time loop, fed the given frame times cyclically."""
+    game_cls, _ = GAMES[replay.game]
+    game = game_cls(replay.settings)
+    session = Session(game, replay.seed)
+    loop = FixedLoop(game_cls.dt)
+    by_tick = rp.commands_by_tick(replay)
+    i = 0
+    while session.ticks < replay.ticks:
+        for _ in range(loop.frame(frame_times[i % len(frame_times)])):
+            if session.ticks == replay.ticks:
+                break
+            session.tick(by_tick.get(session.ticks, []))
+        i += 1
+    return game.digest()
+
+
+@pytest.mark.parametrize("path", GOLDEN, ids=lambda p: p.name)
+def test_same_digest_every_run_with_and_without_drawing(path) -> None:  # type: ignore[no-untyped-def]
+    replay = rp.load(path, lookup)
+    digests = {rp.run(replay, lookup).digest for _ in range(3)}
+    digests.add(rp.run(replay, lookup, render=True, size=(640, 360)).digest)
+    assert len(digests) == 1
+
+
+@pytest.mark.parametrize("path", GOLDEN, ids=lambda p: p.name)
+def test_digest_does_not_depend_on_frame_rate(path) -> None:  # type: ignore[no-untyped-def]
+    replay = rp.load(path, lookup)
+    reference = rp.run(replay, lookup).digest
+    for frames in ([1 / 30], [1 / 60], [1 / 144], [1 / 60] * 20 + [0.5] + [1 / 60] * 20):
+        assert drive(replay, frames) == reference
+
+
+def test_loop_accumulator_clamps_a_stall_and_keeps_the_remainder() -> None:
+    loop = FixedLoop(0.07)
+    assert loop.frame(0.5) == int(MAX_FRAME_S // 0.07)  # 0.25 s at most: 3 ticks
+    assert loop.alpha == pytest.approx((MAX_FRAME_S - 3 * 0.07) / 0.07)
+    loop.paused = True
+    assert loop.frame(1.0) == 0
+    loop.paused = False
+    loop.speed = 4.0
+    assert loop.frame(0.07) == 4
+    for _ in range(10):
+        loop.faster()
+    assert loop.speed == 4.0
+    for _ in range(10):
+        loop.slower()
+    assert loop.speed == 0.25
+
+
+def test_restart_resets_to_the_seed() -> None:
+    game_cls, _ = GAMES["projectile"]
+    a, b = game_cls(), game_cls()
+    sa, sb = Session(a, 5), Session(b, 5)
+    sa.tick([("fire", None)])
+    for _ in range(20):
+        sa.tick([])
+    sa.tick([(RESTART.name, None)])
+    sb.tick([])
+    assert a.state_values()[1:] == b.state_values()[1:]  # all but the tick counter
+
+
+def _random_command(rng: random.Random, spec: CommandSpec) -> tuple[str, object]:
+    if spec.kind == "press":
+        return spec.name, None
+    if spec.kind == "hold":
+        return spec.name, rng.random() < 0.5
+    low = spec.low if math.isfinite(spec.low) else -1e3
+    high = spec.high if math.isfinite(spec.high) else 1e3
+    value = rng.uniform(low, high)
+    return spec.name, spec.check(round(value) if spec.integer else value)
+
+
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_monkey_20000_ticks_of_random_commands(name: str) -> None:
+    game_cls, _ = GAMES[name]
+    game = game_cls()
+    session = Session(game, 11)
+    rng = random.Random(11)
+    specs = [*game_cls.commands, RESTART]
+    weights = [0.02 if s is RESTART else 1.0 for s in specs]
+    for tick in range(20_000):
+        commands = []
+        if rng.random() < 0.3:
+            commands.append(_random_command(rng, rng.choices(specs, weights)[0]))
+        session.tick(commands)
+        if tick % 1000 == 0:
+            assert game.finite(), f"non-finite state at tick {tick}"
+    assert game.finite()
+    assert isinstance(game.digest(), str) and len(game.digest()) == 16
+
+
+def _variance(surface: pygame.Surface) -> float:
+    return float(np.asarray(pygame.surfarray.array3d(surface), dtype=float).std())
+
+
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_every_game_renders_a_non_blank_picture(name: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    init_headless()
+    game_cls, view_cls = GAMES[name]
+    for size in ((1280, 720), (640, 480), (320, 240)):
+        game = game_cls()
+        session = Session(game, 3)
+        view = view_cls(game)
+        surface = pygame.Surface(size)
+        for tick in range(60):
+            session.tick([("fire", None)] if tick == 5 else [])
+            view.draw(surface, 0.5)
+        assert _variance(surface) > 10.0
+    pygame.image.save(surface, str(tmp_path / "shot.png"))
+    assert (tmp_path / "shot.png").stat().st_size > 1000
+
+
+def test_launcher_renders_a_non_blank_picture() -> None:
+    init_headless()
+    surface = pygame.Surface((1280, 720))
+    thumbs = {name: app.thumbnail(classes) for name, classes in GAMES.items()}
+    app.draw_launcher(surface, GAMES, thumbs, 0)
+    assert _variance(surface) > 10.0
+    for thumb in thumbs.values():
+        assert _variance(thumb) > 5.0
+
+
+def _post_key(key: int, up: bool = False) -> None:
+    kind = pygame.KEYUP if up else pygame.KEYDOWN
+    pygame.event.post(pygame.event.Event(kind, key=key, mod=0, unicode="", scancode=0))
+
+
+def test_window_survives_every_key_and_records_a_replay(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Play in a (dummy) window: press every standard and game key, then check the recording."""
+    monkeypatch.chdir(tmp_path)
+    init_headless()
+    pygame.display.init()
+    game_cls, view_cls = GAMES["projectile"]
+    keys = ["h", "h", "p", "o", "o", "p", "[", "]", "]", "f12", "r"]
+    for spec in game_cls.commands:
+        keys += list(spec.keys) + [k for k, _ in spec.key_values]
+    for key in keys:
+        code = pygame.key.key_code(key)
+        _post_key(code)
+        if key not in ("p", "h"):
+            _post_key(code, up=True)
+    pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONDOWN, button=1, pos=(300, 300)))
+    pygame.event.post(pygame.event.Event(pygame.MOUSEMOTION, pos=(320, 280), rel=(20, -20),
+                                         buttons=(1, 0, 0)))
+    pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, button=1, pos=(320, 280)))
+    record = tmp_path / "session.json"
+    outcome = app.play((game_cls, view_cls), seed=4, record=str(record), size=(800, 600),
+                       max_frames=30)
+    assert outcome == "quit"
+    assert list((tmp_path / "screenshots").glob("projectile-*.png"))
+    replay = rp.load(record, lookup)
+    assert replay.seed == 4 and replay.ticks >= 1
+    names = {name for _, name, _ in replay.commands}
+    assert {"fire", "restart", "aim_up", "model"} <= names
+    result = rp.run(replay, lookup)
+    assert replay.expect is not None
+    assert rp.first_mismatch(replay.expect, result) is None
+    pygame.display.quit()
+
+
+def test_launcher_opens_and_quits_on_escape() -> None:
+    init_headless()
+    pygame.display.init()
+    _post_key(pygame.K_DOWN)
+    _post_key(pygame.K_ESCAPE)
+    app.launcher(GAMES, size=(800, 600), max_frames=50)
+    pygame.display.quit()
+
+
+def test_bad_command_specs_and_values() -> None:
+    with pytest.raises(ValueError, match="kind"):
+        CommandSpec("x", "tap", "")  # type: ignore[arg-type]
+    spec = CommandSpec("model", "value", "", low=1, high=4, integer=True)
+    assert spec.check(3) == 3 and spec.check(2.0) == 2
+    for bad in (2.5, 5, True, None, "3", math.nan):
+        with pytest.raises(ValueError):
+            spec.check(bad)
+    with pytest.raises(ValueError):
+        CommandSpec("fire", "press", "").check(1)
+    with pytest.raises(ValueError):
+        CommandSpec("aim", "hold", "").check(1)
+
+
+def test_settings_are_checked() -> None:
+    game_cls, _ = GAMES["projectile"]
+    with pytest.raises(ValueError, match="unknown setting"):
+        game_cls({"gravity": 1.0})
+    with pytest.raises(ValueError, match="must be a int"):
+        game_cls({"model": "two"})
+    with pytest.raises(ValueError, match="model"):
+        game_cls({"model": 7})
+    assert isinstance(game_cls({"target_min_m": 90}), Game)

@@ -1,0 +1,205 @@
+"""Replay files: golden replays, strict parsing of bad ones, and a fuzz test."""
+
+import contextlib
+import io
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from games.cli import replay_files
+from games.engine import replay as rp
+from games.registry import lookup
+
+from .conftest import GOLDEN
+
+VALID = {
+    "format": "physics-games-replay",
+    "version": 1,
+    "game": "projectile",
+    "seed": 3,
+    "settings": {"model": 2},
+    "ticks": 50,
+    "commands": [[0, "aim_up", True], [5, "aim_up", False], [6, "fire", None], [6, "model", 3]],
+}
+
+
+def test_there_are_golden_replays() -> None:
+    assert len(GOLDEN) >= 2
+    for path in GOLDEN:
+        replay = rp.load(path, lookup)
+        assert replay.expect and "digest" in replay.expect and "summary" in replay.expect
+
+
+def test_golden_replays_pass_replay_check(capsys: pytest.CaptureFixture[str]) -> None:
+    """The same code path as `python -m games replay --check tests/replays/*.json`."""
+    assert replay_files([str(p) for p in GOLDEN], check=True) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert len(lines) == len(GOLDEN)
+    assert all(line.endswith("  ok") for line in lines)
+
+
+def test_golden_hit_replay_scores() -> None:
+    replay = rp.load(Path(GOLDEN[0]).parent / "projectile_gravity_hit.json", lookup)
+    summary = rp.run(replay, lookup).summary
+    assert summary["shots_per_target"] == [2]  # the second shot is on target
+
+
+def test_replay_command_line(tmp_path: Path) -> None:
+    shot = tmp_path / "shot.png"
+    proc = subprocess.run(
+        [sys.executable, "-m", "games", "replay", *map(str, GOLDEN), "--check", "--render",
+         "--size", "640x360", "--screenshot", f"30:{shot}"],
+        capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.count(" ok\n") == len(GOLDEN)
+    assert "x real time" in proc.stdout
+    assert shot.stat().st_size > 1000
+
+
+def test_mismatch_update_and_missing_expect(tmp_path: Path,
+                                            capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "r.json"
+    path.write_text(json.dumps(VALID))
+    assert replay_files([str(path)]) == 0
+    assert capsys.readouterr().out.rstrip().endswith("ok (no expect)")
+    assert replay_files([str(path)], check=True) == 1
+    assert "MISMATCH (no expect block)" in capsys.readouterr().out
+    assert replay_files([str(path)], update=True) == 0
+    assert replay_files([str(path)], check=True) == 0
+    data = json.loads(path.read_text())
+    data["expect"]["summary"]["total_shots"] = 99
+    path.write_text(json.dumps(data))
+    assert replay_files([str(path)], check=True) == 1
+    assert "MISMATCH summary.total_shots: expected 99, got 1" in capsys.readouterr().out
+    data["expect"]["summary"]["total_shots"] = 1
+    data["expect"]["digest"] = "0" * 16
+    path.write_text(json.dumps(data))
+    assert replay_files([str(path)]) == 1
+    assert "MISMATCH digest" in capsys.readouterr().out
+
+
+def _mutated(**changes: object) -> str:
+    data = {**VALID, **changes}
+    return json.dumps({k: v for k, v in data.items() if v is not ...})
+
+
+BAD = {
+    "not json": ("this is not json", "not JSON"),
+    "truncated": (json.dumps(VALID)[:-20], "not JSON"),
+    "nan": (json.dumps(VALID).replace('"seed": 3', '"seed": NaN'), "NaN"),
+    "array": ("[1, 2, 3]", "must be a JSON object"),
+    "duplicate key": ('{"seed": 1, "seed": 2}', "duplicate key"),
+    "unknown key": (_mutated(extra=1), "unknown key 'extra'"),
+    "missing key": (_mutated(ticks=...), "missing key 'ticks'"),
+    "wrong format": (_mutated(format="other"), "format must be"),
+    "wrong version": (_mutated(version=2), "unsupported version 2"),
+    "bool version": (_mutated(version=True), "unsupported version"),
+    "unknown game": (_mutated(game="chess"), "unknown game 'chess'"),
+    "bad seed": (_mutated(seed=-1), "seed must be"),
+    "float seed": (_mutated(seed=1.5), "seed must be"),
+    "bad settings": (_mutated(settings=[1]), "settings must be an object"),
+    "unknown setting": (_mutated(settings={"warp": 1}), "unknown setting 'warp'"),
+    "mistyped setting": (_mutated(settings={"model": "two"}), "setting 'model'"),
+    "bad ticks": (_mutated(ticks=-5), "ticks must be"),
+    "commands not list": (_mutated(commands={}), "commands must be a list"),
+    "short entry": (_mutated(commands=[[0, "fire"]]), "commands[0]: must be [tick, name, value]"),
+    "bad tick": (_mutated(commands=[[0.5, "fire", None]]), "commands[0]: tick must be"),
+    "decreasing": (_mutated(commands=[[5, "fire", None], [4, "fire", None]]),
+                   "commands[1]: tick 4 comes after tick 5"),
+    "beyond ticks": (_mutated(commands=[[50, "fire", None]]), "commands[0]: tick 50 is beyond"),
+    "unknown command": (_mutated(commands=[[1, "teleport", None]]),
+                        "commands[0]: unknown command 'teleport'"),
+    "press with value": (_mutated(commands=[[1, "fire", 1]]), "commands[0]: command 'fire'"),
+    "hold not bool": (_mutated(commands=[[1, "aim_up", 1]]), "true or false"),
+    "value not number": (_mutated(commands=[[1, "model", "3"]]), "takes a number"),
+    "value out of range": (_mutated(commands=[[1, "model", 9]]), "in [1, 4]"),
+    "bad expect": (_mutated(expect=[]), "expect must be an object"),
+    "bad expect key": (_mutated(expect={"score": 1}), "expect: unknown key 'score'"),
+    "bad digest": (_mutated(expect={"digest": 5}), "expect.digest must be a string"),
+}
+
+
+@pytest.mark.parametrize("case", BAD)
+def test_bad_replay_is_one_line_and_exit_2(case: str, tmp_path: Path,
+                                           capsys: pytest.CaptureFixture[str]) -> None:
+    text, message = BAD[case]
+    path = tmp_path / "bad.json"
+    path.write_text(text)
+    assert replay_files([str(path)]) == 2
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1
+    assert message in lines[0]
+    assert str(path) in lines[0]
+    assert captured.out == ""
+
+
+def test_bad_replay_through_the_command_line(tmp_path: Path) -> None:
+    path = tmp_path / "bad.json"
+    path.write_text(_mutated(commands=[[1, "teleport", None]]))
+    missing = tmp_path / "missing.json"
+    proc = subprocess.run([sys.executable, "-m", "games", "replay", str(path), str(missing)],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 2 and "unknown command 'teleport'" in lines[0]
+    assert "cannot read" in lines[1]
+    assert "Traceback" not in proc.stderr
+
+
+def _json_values() -> st.SearchStrategy[object]:
+    return st.recursive(
+        st.none() | st.booleans() | st.integers(-10, 100) | st.floats(allow_nan=False)
+        | st.text(max_size=8),
+        lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner,
+                                                                     max_size=4),
+        max_leaves=10)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.data())
+def test_fuzzed_replays_never_raise(data: st.DataObject) -> None:
+    """Mutated replay files give exit status 0, 1 or 2 and never a traceback."""
+    base = json.loads(json.dumps(VALID))
+    choice = data.draw(st.sampled_from(["key", "command", "bytes", "drop"]))
+    if choice == "key":
+        key = data.draw(st.sampled_from([*base, "expect", "junk"]))
+        base[key] = data.draw(_json_values())
+        text = json.dumps(base)
+    elif choice == "command":
+        i = data.draw(st.integers(0, len(base["commands"]) - 1))
+        j = data.draw(st.integers(0, 2))
+        base["commands"][i][j] = data.draw(_json_values())
+        text = json.dumps(base)
+    elif choice == "drop":
+        text = json.dumps(base)
+        cut = data.draw(st.integers(0, len(text)))
+        text = text[:cut]
+    else:
+        raw = bytearray(json.dumps(base).encode())
+        for _ in range(data.draw(st.integers(1, 5))):
+            pos = data.draw(st.integers(0, len(raw) - 1))
+            raw[pos] = data.draw(st.integers(0, 255))
+        text = raw.decode("utf-8", errors="replace")
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        result = _run_text(text)
+    assert result in (0, 1, 2)
+    if result == 2:
+        assert len(err.getvalue().strip().splitlines()) == 1
+
+
+def _run_text(text: str) -> int:
+    import tempfile
+
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        f.write(text)
+    try:
+        return replay_files([f.name])
+    finally:
+        Path(f.name).unlink()
