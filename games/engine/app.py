@@ -96,6 +96,13 @@ def _screenshot(surface: pygame.Surface, game_name: str) -> Path:
     return path
 
 
+def _display() -> pygame.Surface:
+    surface = pygame.display.get_surface()
+    if surface is None:
+        raise RuntimeError("no window is open")
+    return surface
+
+
 def open_window(size: tuple[int, int], title: str) -> pygame.Surface:
     pygame.init()
     pygame.display.set_caption(title)
@@ -115,7 +122,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
     game = game_cls(settings)
     session = Session(game, seed)
     view = view_cls(game)
-    screen = (pygame.display.get_surface() if from_launcher and pygame.display.get_surface()
+    screen = (_display() if from_launcher and pygame.display.get_surface()
               else open_window(size, f"{game_cls.title} - physics games"))
     pygame.display.set_caption(f"{game_cls.title} - physics games")
     bindings = Bindings(game_cls.commands)
@@ -171,7 +178,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
             happened += game.events
         for name in happened:
             sounds.play(name)
-        screen = pygame.display.get_surface()
+        screen = _display()
         view.draw(screen, loop.alpha)
         _status(screen, loop)
         if show_help:
@@ -273,7 +280,7 @@ def launcher(games: Mapping[str, GameClasses], size: tuple[int, int] = (1280, 72
             if play(games[chosen], from_launcher=True, size=screen.get_size()) == "quit":
                 return
             pygame.display.set_caption("Physics games")
-        screen = pygame.display.get_surface()
+        screen = _display()
         draw_launcher(screen, games, thumbnails, selected)
         pygame.display.flip()
         frames += 1

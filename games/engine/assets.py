@@ -51,7 +51,8 @@ def _tone(freq: float, seconds: float, volume: float, noise: float = 0.0,
     rng = np.random.default_rng(int(freq))
     wave = (1 - noise) * np.sin(phase) + noise * rng.uniform(-1, 1, n)
     envelope = np.minimum(1.0, t / 0.005) * np.exp(-t * 6.0 / seconds)
-    return (wave * envelope * volume * 32767).astype(np.int16)
+    samples: np.ndarray = (wave * envelope * volume * 32767).astype(np.int16)
+    return samples
 
 
 SOUNDS = {
@@ -71,11 +72,14 @@ class Sounds:
         try:
             if not pygame.mixer.get_init():
                 pygame.mixer.init(SAMPLE_RATE, -16, 1)
-            channels = pygame.mixer.get_init()[2]
-        except (pygame.error, TypeError):
+            mixer = pygame.mixer.get_init()
+        except pygame.error:
             return
+        if mixer is None:
+            return
+        channels = mixer[2]
         for name, params in SOUNDS.items():
-            samples = _tone(**params)  # type: ignore[arg-type]
+            samples = _tone(**params)
             if channels > 1:
                 samples = np.repeat(samples[:, None], channels, axis=1)
             self._sounds[name] = pygame.sndarray.make_sound(np.ascontiguousarray(samples))

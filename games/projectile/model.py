@@ -101,7 +101,7 @@ class ProjectileRange(Game):
     def reset(self, seed: int) -> None:
         self.seed = seed
         self.rng = random.Random(seed)
-        self.level = int(self.settings["model"])  # type: ignore[call-overload]
+        self.level = int(self.settings["model"])
         self.angle_deg = 45.0
         self.speed_mps = 40.0
         self.azimuth_deg = 0.0
