@@ -1,14 +1,12 @@
-# The two commands of the README: `make test` and (with the engine) `make play`.
+# The two commands of the README: `make test` and `make play`.
 # Both build .venv from nothing on a machine with only Python 3.11+ and make.
 
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
-export SDL_VIDEODRIVER ?= dummy
-export SDL_AUDIODRIVER ?= dummy
 
-.PHONY: test bench lint typecheck clean
+.PHONY: test play bench lint typecheck clean
 
 $(PY):
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "Python 3.11+ is needed, found " + sys.version.split()[0])'
@@ -20,10 +18,16 @@ $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet -e '.[test,dev]'
 	touch $@
 
+# Headless: SDL's dummy video and audio drivers.
+test: export SDL_VIDEODRIVER = dummy
+test: export SDL_AUDIODRIVER = dummy
 test: $(STAMP)
 	$(PY) -m pytest -q
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/mypy --strict physics games
+
+play: $(STAMP)
+	$(PY) -m games
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
@@ -31,6 +35,8 @@ lint: $(STAMP)
 typecheck: $(STAMP)
 	$(VENV)/bin/mypy --strict physics games
 
+bench: export SDL_VIDEODRIVER = dummy
+bench: export SDL_AUDIODRIVER = dummy
 bench: $(STAMP)
 	@for f in benchmarks/bench_*.py; do echo "== $$f"; $(PY) $$f || exit 1; done
 

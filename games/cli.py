@@ -125,10 +125,19 @@ def main(argv: Sequence[str] | None = None) -> int:
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
         return replay_files(args.files, render=args.render, screenshots=args.screenshot,
                             check=args.check, update=args.update, size=args.size)
+    import pygame
+
     from .engine import app
 
-    if args.command == "play":
-        app.play(GAMES[args.game], seed=args.seed, record=args.record, size=args.size)
-        return 0
-    app.launcher(GAMES, size=args.size)
+    try:
+        if args.command == "play":
+            app.play(GAMES[args.game], seed=args.seed, record=args.record, size=args.size)
+        else:
+            app.launcher(GAMES, size=args.size)
+    except pygame.error as exc:
+        print(f"python -m games: cannot open a window: {exc}", file=sys.stderr)
+        return 1
+    except OSError as exc:
+        print(f"python -m games: {exc}", file=sys.stderr)
+        return 1
     return 0

@@ -104,7 +104,8 @@ def _display() -> pygame.Surface:
 
 
 def open_window(size: tuple[int, int], title: str) -> pygame.Surface:
-    pygame.init()
+    pygame.display.init()  # the mixer starts on its own, in Sounds, if there is audio
+    pygame.font.init()
     pygame.display.set_caption(title)
     return pygame.display.set_mode(size, pygame.RESIZABLE)
 

@@ -11,7 +11,5 @@ def init_headless() -> None:
     os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     import pygame
 
-    if not pygame.get_init():
-        pygame.init()
     if not pygame.font.get_init():
         pygame.font.init()

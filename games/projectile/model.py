@@ -114,6 +114,8 @@ class ProjectileRange(Game):
         self.last_shot: dict[str, object] | None = None
         self.ticks_since_landing = -1
         self.trail: list[tuple[float, float, float]] = []
+        self.speeds: list[float] = []
+        """ground speed (m/s) at each tick of the current or last flight"""
         self.trails: list[list[tuple[float, float, float]]] = []
         self._ball: FloatArray | None = None
         self._prev_ball: FloatArray | None = None
@@ -196,6 +198,8 @@ class ProjectileRange(Game):
         self._flight_t = 0.0
         self._apex = 0.0
         self.trail = [(0.0, 0.0, 0.0)]
+        self.speeds = [self.speed_mps]
+        self.ticks_since_landing = -1
         self.shots += 1
         self.total_shots += 1
         self._launch = {"model": self.level, "angle_deg": self.angle_deg,
@@ -212,6 +216,7 @@ class ProjectileRange(Game):
         t0, t1 = self._flight_t, self._flight_t + dt
         self._prev_ball, self._ball, self._flight_t = prev, q, t1
         self._apex = max(self._apex, float(q[Z]))
+        self.speeds.append(math.sqrt(q[VX] ** 2 + q[VY] ** 2 + q[VZ] ** 2))
         if prev[VZ] > 0.0 >= q[VZ]:
             _, top = locate_crossing(model.rhs, t0, prev, t1, q, VZ, 0.0)
             self._apex = max(self._apex, float(top[Z]))

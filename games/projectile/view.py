@@ -30,6 +30,7 @@ class ProjectileView(View):
         self.side: Camera | None = None
         self._sky: pygame.Surface | None = None
         self._dragging = False
+        self.plot = w.LinePlot("ball speed", "m/s", capacity=200)
 
     # --- cameras -----------------------------------------------------------------
     def _extent(self) -> tuple[float, float]:
@@ -97,8 +98,15 @@ class ProjectileView(View):
             bx, bz = cam.to_screen(ball[0], ball[2])
             pygame.draw.circle(surface, BALL, (bx, bz), 6)
             pygame.draw.circle(surface, (40, 40, 40), (bx, bz), 6, 1)
-        self._inset(surface, pygame.Rect(width - min(360, width // 3) - 12, 12,
-                                         min(360, width // 3), min(160, height // 4)), ball)
+        inset = pygame.Rect(width - min(360, width // 3) - 12, 12, min(360, width // 3),
+                            min(160, height // 4))
+        self._inset(surface, inset, ball)
+        if g.speeds:
+            self.plot.values.clear()
+            for v in g.speeds[-self.plot.capacity:]:
+                self.plot.add(v)
+            self.plot.draw(surface, pygame.Rect(inset.left, inset.bottom + 8, inset.width,
+                                                min(90, height // 8)))
         self._hud(surface, ground_px)
         if g.ticks_since_landing >= 0 and g.ticks_since_landing < BANNER_TICKS and g.last_shot:
             fade = 1.0 - g.ticks_since_landing / BANNER_TICKS
@@ -165,11 +173,11 @@ class ProjectileView(View):
             ]
             w.panel(surface, rows, (12, ground_px + 8), 16, title="last shot")
         width = surface.get_width()
-        meter = pygame.Rect(width - 232, ground_px + 30, 220, 16)
+        meter = pygame.Rect(width - 232, ground_px + 46, 220, 16)
         fraction = (g.speed_mps - SPEED_RANGE[0]) / (SPEED_RANGE[1] - SPEED_RANGE[0])
         w.power_meter(surface, meter, fraction, f"launch speed {g.speed_mps:.1f} m/s")
         if g.level >= 3:
-            cx, cy = width - 122, ground_px + 75
+            cx, cy = width - 122, ground_px + 80
             wind_px = 6.0 * g.wind_mps
             w.arrow(surface, (cx - wind_px / 2, cy), (cx + wind_px / 2, cy), (230, 240, 255), 4)
             w.text(surface, f"wind {g.wind_mps:+.1f} m/s", (cx, cy + 10), 15, anchor="midtop")
