@@ -19,8 +19,8 @@ from pathlib import Path
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 
-from games.engine import replay as rp  # noqa: E402
-from games.registry import GAMES, lookup  # noqa: E402
+from games.engine import replay as rp
+from games.registry import GAMES, lookup
 
 REPLAYS = Path(__file__).resolve().parent.parent / "tests" / "replays"
 

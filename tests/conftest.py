@@ -1,6 +1,17 @@
-"""Every test runs headless: SDL's dummy video and audio drivers."""
+"""Every test runs headless: SDL's dummy video and audio drivers.
+
+Hypothesis runs without deadlines (a loaded 2-core machine is slow, not
+wrong) and, under CI, derandomized so that a run is repeatable.
+"""
 
 import os
 
+from hypothesis import settings
+
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+
+settings.register_profile("default", deadline=None)
+settings.register_profile("ci", deadline=None, derandomize=True)
+settings.load_profile("ci" if os.environ.get("CI") else "default")

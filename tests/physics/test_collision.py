@@ -31,11 +31,12 @@ def test_line_of_action_conserves_momentum_and_scales_relative_velocity(
     scale = m1 * abs(v1) + m2 * abs(v2) + 1e-300
     assert abs((m1 * a + m2 * b) - p0) <= 1e-12 * scale
     if v1 > v2:
-        assert (a - b) == pytest.approx(-e * (v1 - v2), rel=1e-9, abs=1e-9 * (abs(v1) + abs(v2)))
+        tol = 1e-9 * (abs(v1) + abs(v2)) + 1e-300  # the floor covers subnormal speeds
+        assert (a - b) == pytest.approx(-e * (v1 - v2), rel=1e-9, abs=tol)
         # the impulse form gives the same velocities
         j = impulse_1d(m1, v1, m2, v2, e)
-        assert v1 - j / m1 == pytest.approx(a, rel=1e-9, abs=1e-9 * (abs(v1) + abs(v2)))
-        assert v2 + j / m2 == pytest.approx(b, rel=1e-9, abs=1e-9 * (abs(v1) + abs(v2)))
+        assert v1 - j / m1 == pytest.approx(a, rel=1e-9, abs=tol)
+        assert v2 + j / m2 == pytest.approx(b, rel=1e-9, abs=tol)
     else:
         assert (a, b) == (v1, v2)
 
@@ -110,7 +111,7 @@ def test_spheres_3d_conserve_momentum_and_keep_tangential_velocity(m1, v1, m2, v
     unit = np.array(n) / np.linalg.norm(n)
     rel0 = float((np.array(v1) - np.array(v2)) @ unit)
     rel1 = float((a - b) @ unit)
-    tol = 1e-9 * (np.abs(v1).sum() + np.abs(v2).sum())
+    tol = 1e-9 * (np.abs(v1).sum() + np.abs(v2).sum()) + 1e-300
     if rel0 > tol:
         assert j > 0
         assert rel1 == pytest.approx(-e * rel0, abs=tol)
