@@ -13,7 +13,7 @@ from pathlib import Path
 import pygame
 
 from . import widgets as w
-from .assets import Sounds
+from .assets import Sounds, image
 from .commands import RESTART, Command, CommandSpec
 from .game import Game, View
 from .loop import FixedLoop, Session
@@ -107,6 +107,7 @@ def open_window(size: tuple[int, int], title: str) -> pygame.Surface:
     pygame.display.init()  # the mixer starts on its own, in Sounds, if there is audio
     pygame.font.init()
     pygame.display.set_caption(title)
+    pygame.display.set_icon(image("icon"))
     return pygame.display.set_mode(size, pygame.RESIZABLE)
 
 

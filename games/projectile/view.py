@@ -173,16 +173,17 @@ class ProjectileView(View):
             ]
             w.panel(surface, rows, (12, ground_px + 8), 16, title="last shot")
         width = surface.get_width()
-        meter = pygame.Rect(width - 232, ground_px + 46, 220, 16)
+        height = surface.get_height()
+        meter = pygame.Rect(width - 232, max(height - 44, ground_px + 30), 220, 16)
         fraction = (g.speed_mps - SPEED_RANGE[0]) / (SPEED_RANGE[1] - SPEED_RANGE[0])
         w.power_meter(surface, meter, fraction, f"launch speed {g.speed_mps:.1f} m/s")
         if g.level >= 3:
-            cx, cy = width - 122, ground_px + 80
+            cx, cy = meter.left - 80, meter.centery - 8
             wind_px = 6.0 * g.wind_mps
             w.arrow(surface, (cx - wind_px / 2, cy), (cx + wind_px / 2, cy), (230, 240, 255), 4)
             w.text(surface, f"wind {g.wind_mps:+.1f} m/s", (cx, cy + 10), 15, anchor="midtop")
         w.text(surface, "H: help   drag the mouse to aim, release to fire",
-               (width - 12, surface.get_height() - 8), 14, anchor="bottomright")
+               (width - 12, height - 6), 14, anchor="bottomright")
 
     # --- mouse -------------------------------------------------------------------
     def mouse_commands(self, event: pygame.event.Event,

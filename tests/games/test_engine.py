@@ -211,3 +211,17 @@ def test_settings_are_checked() -> None:
     with pytest.raises(ValueError, match="model"):
         game_cls({"model": 7})
     assert isinstance(game_cls({"target_min_m": 90}), Game)
+
+
+def test_assets_load_from_the_package() -> None:
+    from games.engine import assets
+
+    init_headless()
+    assert (assets.asset_dir() / "images" / "icon.png").exists()
+    assert assets.image("icon").get_size() == (64, 64)
+    assert assets.font(18).get_linesize() > 10
+    with pytest.raises(FileNotFoundError, match="no image"):
+        assets.image("missing")
+    sounds = assets.Sounds()  # the dummy audio driver may or may not open: both are fine
+    sounds.play("fire")
+    sounds.play("no such sound")
