@@ -19,6 +19,7 @@ from collections.abc import Callable, Sequence
 from typing import NoReturn
 
 from . import atmosphere as atm
+from . import golf
 from .projectile import Drag, Projectile, Spin, fly, state
 
 BOOK_DT = 0.07
@@ -122,6 +123,64 @@ def _projectile(args: argparse.Namespace, parser: argparse.ArgumentParser) -> in
     return 0
 
 
+def _club(text: str) -> golf.Club:
+    try:
+        return golf.club(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _golf(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    launch = golf.impact(args.club, args.speed, spin_model=args.spin_model)
+    axis = (args.spin_axis[0], args.spin_axis[1], args.spin_axis[2])
+    ball = golf.golf_ball(launch.omega_radps, spin_axis=axis,
+                          wind=(args.wind[0], args.wind[1]), density=args.density)
+    dt = args.dt if args.dt is not None else (BOOK_DT if args.book else FINE_DT)
+    try:
+        flight = fly(ball, golf.launch_state(launch), dt, book=args.book)
+    except ValueError as exc:
+        parser.error(f"argument --speed: {exc}")
+    record: dict[str, object] = {
+        "club": args.club.name,
+        "club_speed_mps": args.speed,
+        "spin_model": args.spin_model,
+        "book": args.book,
+        "dt_s": dt,
+        "vbp_mps": launch.vbp,
+        "vbn_mps": launch.vbn,
+        "vx0_mps": launch.vx0,
+        "vz0_mps": launch.vz0,
+        "omega_radps": launch.omega_radps,
+        "spin_rpm": launch.spin_rpm,
+        "launch_angle_deg": launch.launch_angle_deg,
+        "ball_speed_mps": launch.ball_speed_mps,
+        "ticks": flight.ticks,
+        "flight_time_s": flight.flight_time_s,
+        "carry_m": flight.carry_m,
+        "lateral_m": flight.lateral_m,
+        "apex_m": flight.apex_m,
+        "landing_speed_mps": flight.landing_speed_mps,
+    }
+    if not args.json:
+        print(f"golf, {args.club.name} at {args.speed:g} m/s ({args.spin_model} spin): launch")
+        widths = ("ball speed (m/s)", "vx0 (m/s)", "vz0 (m/s)", "omega (rad/s)", "spin (rpm)",
+                  "launch angle (deg)")
+        values = (launch.ball_speed_mps, launch.vx0, launch.vz0, launch.omega_radps,
+                  launch.spin_rpm, launch.launch_angle_deg)
+        print("  ".join(widths))
+        print("  ".join(f"{v:.4f}".rjust(len(h)) for h, v in zip(widths, values, strict=True)))
+    how = ("book loop: landing = first tick with z <= 0, apex = highest sample" if args.book
+           else "landing and apex interpolated")
+    _emit(args, record, [
+        ("ticks", str(flight.ticks)),
+        ("flight time (s)", f"{flight.flight_time_s:.4f}"),
+        ("carry (m)", f"{flight.carry_m:.4f}"),
+        ("lateral (m)", f"{flight.lateral_m:.4f}"),
+        ("apex (m)", f"{flight.apex_m:.4f}"),
+    ], f"flight, dt {dt:g} s ({how})")
+    return 0
+
+
 def _atmosphere(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     try:
         air = atm.atmosphere(args.altitude, book=args.book)
@@ -186,6 +245,28 @@ def build_parser() -> argparse.ArgumentParser:
                    " no interpolation")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_projectile, parser=p)
+
+    g = sub.add_parser("golf", help="club impact and golf-ball flight (chapter 7)",
+                       description="The chapter 7 club-ball impact and golf-ball flight. Clubs: "
+                       + ", ".join(golf.CLUBS) + " (the wedges are not from the book).")
+    g.add_argument("--club", type=_club, required=True, metavar="NAME",
+                   help="club: " + ", ".join(golf.CLUBS) + " (case-insensitive)")
+    g.add_argument("--speed", type=_bounded(0.0, False, " m/s"), required=True, metavar="V",
+                   help="club-head speed, m/s")
+    g.add_argument("--wind", type=_vector(2), default=(0.0, 0.0), metavar="WX,WY",
+                   help="wind over the ground, m/s; +x is a tailwind (default 0,0)")
+    g.add_argument("--spin-axis", type=_vector(3), default=(0.0, 1.0, 0.0), metavar="RX,RY,RZ",
+                   help="the book's spin vector r (default 0,1,0: backspin)")
+    g.add_argument("--density", type=_bounded(0.0, True, " kg/m^3"), default=1.225,
+                   help="air density, kg/m^3 (default 1.225)")
+    g.add_argument("--spin-model", choices=golf.SPIN_MODELS, default="book",
+                   help="book: omega = (5/7) vcn/R as the book; consistent: times mc/(mc+mb)")
+    g.add_argument("--dt", type=_bounded(0.0, False, " s"), default=None,
+                   help=f"time step, s (default {BOOK_DT} with --book, else {FINE_DT})")
+    g.add_argument("--book", action="store_true",
+                   help="the original GolfGame loop: stop at the first tick with z <= 0")
+    g.add_argument("--json", action="store_true", help="print one JSON object")
+    g.set_defaults(run=_golf, parser=g)
 
     a = sub.add_parser("atmosphere", help="air at an altitude (U.S. Standard Atmosphere 1976)",
                        description="Temperature, pressure, density, speed of sound and viscosity"

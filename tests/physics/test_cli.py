@@ -107,3 +107,49 @@ def test_module_entry_point_runs() -> None:
                            "--book", "--json"], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0
     assert json.loads(proc.stdout)["ticks"] == 117
+
+
+def test_golf_book_mode_json(capsys: pytest.CaptureFixture[str]) -> None:
+    r = run_json(capsys, "golf", "--club", "Driver", "--speed", "45", "--book")
+    for key in ("vx0_mps", "vz0_mps", "omega_radps", "launch_angle_deg", "ball_speed_mps",
+                "carry_m", "lateral_m", "apex_m", "flight_time_s", "ticks"):
+        assert key in r
+    assert r["ticks"] == 74
+    assert r["vx0_mps"] == pytest.approx(63.157232, abs=5e-7)
+    assert r["omega_radps"] == pytest.approx(-287.266805, abs=5e-7)
+    assert r["carry_m"] == pytest.approx(201.1031, abs=5e-5)
+    assert r["apex_m"] == pytest.approx(15.562, abs=5e-4)
+    r = run_json(capsys, "golf", "--club", "driver", "--speed", "45", "--wind", "-5,0", "--book")
+    assert r["carry_m"] == pytest.approx(178.5358, abs=5e-5)
+    r = run_json(capsys, "golf", "--club", "driver", "--speed", "45", "--spin-axis", "0,0,1",
+                 "--book")
+    assert r["lateral_m"] == pytest.approx(-14.779, abs=5e-4)
+
+
+def test_golf_fine_mode_and_spin_model(capsys: pytest.CaptureFixture[str]) -> None:
+    r = run_json(capsys, "golf", "--club", "7-iron", "--speed", "40")
+    assert r["dt_s"] == 0.001
+    assert r["carry_m"] == pytest.approx(181.157, abs=1e-3)
+    c = run_json(capsys, "golf", "--club", "7-iron", "--speed", "40", "--spin-model", "consistent")
+    assert abs(c["omega_radps"]) < abs(r["omega_radps"])  # type: ignore[arg-type]
+    assert main(["golf", "--club", "9-iron", "--speed", "40"]) == 0
+    out = capsys.readouterr().out
+    assert "spin (rpm)" in out and "carry (m)" in out
+
+
+@pytest.mark.parametrize(
+    ("argv", "option"),
+    [
+        (["golf", "--speed", "40"], "--club"),
+        (["golf", "--club", "putter", "--speed", "40"], "--club"),
+        (["golf", "--club", "driver", "--speed", "0"], "--speed"),
+        (["golf", "--club", "driver", "--speed", "40", "--spin-model", "x"], "--spin-model"),
+        (["golf", "--club", "driver", "--speed", "40", "--density", "-1"], "--density"),
+    ],
+)
+def test_golf_bad_input(argv: list[str], option: str) -> None:
+    proc = subprocess.run([sys.executable, "-m", "physics", *argv], capture_output=True,
+                          text=True, timeout=60)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and option in lines[0] and "Traceback" not in proc.stderr
