@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 from .engine.game import Game, View
+from .golf import GAME as GOLF
+from .golf import VIEW as GOLF_VIEW
 from .projectile import GAME as PROJECTILE
 from .projectile import VIEW as PROJECTILE_VIEW
 
 GAMES: dict[str, tuple[type[Game], type[View]]] = {
+    GOLF.name: (GOLF, GOLF_VIEW),
     PROJECTILE.name: (PROJECTILE, PROJECTILE_VIEW),
 }
 

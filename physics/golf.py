@@ -198,7 +198,11 @@ class Ground:
 
     ``restitution``: normal coefficient of restitution of the bounce;
     ``friction``: Coulomb coefficient of the bounce's tangential impulse;
-    ``rolling``: deceleration of a rolling ball on level ground, in g;
+    ``rolling`` and ``plowing``: the deceleration of a ball rolling at speed
+    ``v`` on level ground is ``(rolling + plowing*v^2)*g``; ``rolling`` alone
+    is what a slow ball (a putt, a Stimpmeter roll) feels, ``plowing`` (s^2/m^2)
+    is the grass's extra drag on a fast one, which a rigid-ground bounce
+    model would otherwise leave rolling for a hundred metres;
     ``hazard``: the ball is lost in it (water).
     """
 
@@ -206,31 +210,46 @@ class Ground:
     restitution: float
     friction: float
     rolling: float
+    plowing: float = 0.0
     hazard: bool = False
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.restitution <= 1.0:
             raise ValueError(f"restitution must be in [0, 1], got {self.restitution!r}")
-        for field_name, value in (("friction", self.friction), ("rolling", self.rolling)):
+        for field_name, value in (("friction", self.friction), ("rolling", self.rolling),
+                                  ("plowing", self.plowing)):
             if not (math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{field_name} must be a finite number >= 0, got {value!r}")
 
+    def deceleration(self, speed: float) -> float:
+        """m/s^2 of a ball rolling at ``speed`` on level ground."""
+        return (self.rolling + self.plowing * speed * speed) * GRAVITY
+
     def stopping_distance(self, speed: float) -> float:
-        """Roll-out (m) on level ground from ``speed`` m/s: ``v^2/(2*rolling*g)``."""
-        return math.inf if self.rolling == 0.0 else speed * speed / (2.0 * self.rolling * GRAVITY)
+        """Roll-out (m) on level ground from ``speed`` m/s.
+
+        ``v^2/(2*rolling*g)`` without plowing; with it, the integral of
+        ``v dv/a(v)``: ``ln(1 + plowing*v^2/rolling)/(2*plowing*g)``.
+        """
+        if self.rolling == 0.0:
+            return math.inf
+        if self.plowing == 0.0:
+            return speed * speed / (2.0 * self.rolling * GRAVITY)
+        return math.log1p(self.plowing * speed * speed / self.rolling) / (
+            2.0 * self.plowing * GRAVITY)
 
 
-# Rolling values: the green's 0.056 g is a Stimpmeter reading of about 10 ft (3.05 m):
-# the USGA ramp releases the ball at 1.83 m/s, and 1.83^2/(2*3.05*9.81) = 0.056.
-# Everything else is a game-tuning choice, guided by the ranges reported for turf
-# (normal restitution 0.3-0.6 and friction 0.2-0.6 on fairways, far less bounce in
-# sand and thick grass); none of these numbers is from the book.
+# None of these numbers is from the book. The green is tuned to a Stimpmeter reading
+# of about 9 ft: the USGA ramp releases the ball at 1.83 m/s and it rolls 2.83 m. The
+# rest are game-tuning choices, guided by the ranges reported for turf (normal
+# restitution about 0.3-0.6 and friction 0.2-0.6 on fairways; much less bounce in sand
+# and thick grass) and by typical run-outs (a few metres for an iron, tens for a drive).
 GROUNDS: dict[str, Ground] = {
-    "tee": Ground("tee", 0.40, 0.40, 0.12),
-    "fairway": Ground("fairway", 0.40, 0.40, 0.12),
-    "rough": Ground("rough", 0.25, 0.60, 0.40),
-    "green": Ground("green", 0.30, 0.35, 0.056),
-    "bunker": Ground("bunker", 0.05, 0.80, 1.50),
+    "tee": Ground("tee", 0.35, 0.50, 0.10, 0.02),
+    "fairway": Ground("fairway", 0.35, 0.50, 0.10, 0.02),
+    "rough": Ground("rough", 0.20, 0.60, 0.30, 0.06),
+    "green": Ground("green", 0.30, 0.40, 0.045, 0.01),
+    "bunker": Ground("bunker", 0.05, 0.80, 1.50, 0.10),
     "water": Ground("water", 0.0, 0.0, 0.0, hazard=True),
 }
 
@@ -316,21 +335,23 @@ def roll_step(ball: Roll, ground: Ground, dt: float,
     ``slope`` is the ground's gradient ``(dz/dx, dz/dy)``. A solid sphere
     rolling without slipping accelerates down a gentle slope at
     ``(5/7)*g*slope`` (the 5/7 is 1/(1 + 2/5), its rotational inertia) and is
-    slowed by rolling resistance ``rolling*g`` against its motion::
+    slowed by the ground's resistance against its motion::
 
-        dv/dt = -(5/7)*g*grad(z) - rolling*g*v/|v|
+        dv/dt = -(5/7)*g*grad(z) - (rolling + plowing*|v|^2)*g*v/|v|
 
-    Velocity changes linearly within the step, so the position update (the
-    mean velocity times dt) is exact. A ball whose speed would reverse within
-    the step stops at the exact point, and stays stopped while the slope is
-    too gentle to overcome the resistance.
+    The resistance is taken at the start of the step; without plowing the
+    velocity changes linearly within the step and the position update (mean
+    velocity times dt) is exact. A ball whose speed would reverse within the
+    step stops there, and stays stopped while the slope is too gentle to
+    overcome ``rolling*g``.
     """
     if not (dt > 0.0 and math.isfinite(dt)):
         raise ValueError(f"dt must be a finite number > 0 s, got {dt!r}")
     gx, gy = -(5.0 / 7.0) * GRAVITY * slope[0], -(5.0 / 7.0) * GRAVITY * slope[1]
-    resist = ground.rolling * GRAVITY
+    hold = ground.rolling * GRAVITY
     speed = ball.speed
-    if speed == 0.0 and math.hypot(gx, gy) <= resist:
+    resist = ground.deceleration(speed)
+    if speed == 0.0 and math.hypot(gx, gy) <= hold:
         return Roll(ball.x, ball.y, 0.0, 0.0, True)
     if speed > 0.0:
         ux, uy = ball.vx / speed, ball.vy / speed
@@ -339,7 +360,7 @@ def roll_step(ball: Roll, ground: Ground, dt: float,
         ux, uy = gx / pull, gy / pull
     ax, ay = gx - resist * ux, gy - resist * uy
     vx, vy = ball.vx + ax * dt, ball.vy + ay * dt
-    if vx * ux + vy * uy < 0.0 and math.hypot(gx, gy) <= resist:
+    if vx * ux + vy * uy < 0.0 and math.hypot(gx, gy) <= hold:
         # resistance would reverse the ball: it stops part-way through the step
         along = -(ax * ux + ay * uy)
         t_stop = speed / along if along > 0.0 else 0.0

@@ -171,7 +171,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
                 for command in bindings.up.get(pygame.key.name(event.key), []):
                     push(command)
             elif event.type in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEBUTTONUP,
-                                pygame.MOUSEMOTION):
+                                pygame.MOUSEMOTION, pygame.MOUSEWHEEL):
                 for command in view.mouse_commands(event, screen):
                     push(command)
         happened: list[str] = []

@@ -1,0 +1,455 @@
+"""Golf: the rules. A round on a course of data-file holes, played with the book's clubs.
+
+The swing: a press of ``swing`` starts the power meter, a second sets the
+power (club-head speed = power x the club's top speed), a third sets the
+accuracy; a miss of the sweet spot tilts the spin axis, and the ball curves
+(physics/golf.py): early (the marker short of the mark) slices right, late
+hooks left. On the green the putter is a power meter only:
+the ball leaves rolling at power x 5 m/s.
+
+The ball flies with chapter 7's impact and flight; pymunk finds where its
+swept path meets the hole's ground profile and the contact normal, and
+physics/golf.py decides the bounce (restitution, friction, spin) and the
+roll (rolling resistance, slopes, the cup). Water and out of bounds cost a
+penalty stroke and a drop: water on the centre line 5 m short of a water
+band (or at the previous spot for a pond); out of bounds at the previous
+spot (stroke and distance). A hole ends in the cup, or picked up at 12.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import ClassVar
+
+import numpy as np
+import pymunk
+
+from games.engine.commands import Command, CommandSpec
+from games.engine.game import Game, Setting
+from physics import golf
+from physics.projectile import VX, VY, VZ, Projectile, X, Y, Z, fly
+
+from .course import Course, Hole, load_course
+
+DT = 0.05
+ROLL_SUBSTEPS = 5
+MAX_STROKES = 12
+MAX_FLIGHT_S = 30.0
+MAX_ROLL_S = 60.0
+PUTT_MAX_SPEED = 5.0
+"""m/s of a full-power putt (about 23 m of roll on our green)."""
+POWER_TIME = 1.0
+"""s for the power meter to rise from 0 to full (it then falls back)."""
+PUTT_POWER_TIME = 2.0
+"""s for the putting meter: slower, for a finer touch."""
+ACCURACY_TIME = 0.6
+"""s for the accuracy marker to cross from +0.25 to -0.25."""
+ACCURACY_RANGE = 0.25
+TILT_PER_ACCURACY = 120.0
+"""deg of spin-axis tilt per unit of accuracy error (0.25 off: 30 deg)."""
+AIM_RATE = 20.0
+"""deg/s while aim_left/aim_right is held."""
+
+CLUB_ORDER = tuple(golf.CLUBS)
+TOP_SPEED = {  # m/s: club-head speed at full power, a game-tuning choice
+    "driver": 48.0, "3-wood": 46.0, "3-iron": 43.0, "5-iron": 41.0, "7-iron": 39.0,
+    "9-iron": 37.0, "pitching-wedge": 35.0, "sand-wedge": 33.0,
+}
+LIE_FACTOR = {"rough": 0.85, "bunker": 0.7}
+"""Club-head speed lost to a bad lie (game tuning)."""
+PHASES = ("aim", "power", "accuracy", "flight", "roll", "holed", "done")
+_CARRY_CACHE: dict[tuple[str, str, tuple[float, float], float], float] = {}
+
+
+class Golf(Game):
+    name = "golf"
+    title = "Golf"
+    description = "Chapter 7's club impact and ball flight: play a round, bounce, roll and putt"
+    dt = DT
+    commands = (
+        CommandSpec("club_next", "press", "longer club", ("up",)),
+        CommandSpec("club_prev", "press", "shorter club", ("down",)),
+        CommandSpec("aim_left", "hold", "aim left", ("left", "a")),
+        CommandSpec("aim_right", "hold", "aim right", ("right", "d")),
+        CommandSpec("swing", "press",
+                    "swing: start, set power, set accuracy (putts: start, set power); continue",
+                    ("space", "return")),
+        CommandSpec("aim", "value", "aim direction, deg from +x (mouse in the top view)",
+                    low=-180.0, high=180.0),
+    )
+    defaults: ClassVar[Mapping[str, Setting]] = {"course": "meadow"}
+
+    def __init__(self, settings: Mapping[str, object] | None = None) -> None:
+        super().__init__(settings)
+        course = self.settings["course"]
+        assert isinstance(course, str)
+        self.course: Course = load_course(course)
+        self.reset(0)
+
+    # --- set-up ------------------------------------------------------------------------
+    def reset(self, seed: int) -> None:
+        self.seed = seed
+        self.hole_index = 0
+        self.scores: list[int] = []
+        self.penalties = 0
+        self.ticks = 0
+        self.events = []
+        self.last_shot: dict[str, object] | None = None
+        self._start_hole()
+
+    def _start_hole(self) -> None:
+        hole = self.hole
+        self.strokes = 0
+        self.trails: list[list[tuple[float, float, float]]] = []
+        self.trail: list[tuple[float, float, float]] = []
+        self.space = pymunk.Space()
+        for (x0, z0), (x1, z1) in zip(hole.profile, hole.profile[1:], strict=False):
+            self.space.add(pymunk.Segment(self.space.static_body, (x0, z0), (x1, z1), 0.0))
+        self.wind = hole.wind
+        self._place(0.0, 0.0)
+        self._say(f"{hole.name}: par {hole.par}, {hole.length_m:.0f} m")
+
+    def _place(self, x: float, y: float) -> None:
+        """Put the ball at rest at (x, y) and get ready to aim."""
+        self.ball = np.array([x, y, self.hole.height(x)])
+        self.phase = "aim"
+        self.meter_t = 0.0
+        self.power = 0.0
+        self.accuracy = 0.0
+        self.holds: set[str] = set()
+        pin = self.hole.pin
+        self.aim_deg = math.degrees(math.atan2(pin[1] - y, pin[0] - x))
+        self.lie = self.hole.ground_at(x, y)
+        self.club = "putter" if self.lie == "green" else self._suggest_club()
+
+    @property
+    def hole(self) -> Hole:
+        return self.course.holes[self.hole_index]
+
+    @property
+    def distance_to_pin(self) -> float:
+        return math.hypot(self.hole.pin[0] - self.ball[0], self.hole.pin[1] - self.ball[1])
+
+    def expected_carry(self, club: str) -> float:
+        """Carry (m) of a full, pure swing with ``club`` in this hole's wind, on the current aim.
+
+        Memoised on (club, lie, wind, aim to 0.1 deg): the HUD asks every frame.
+        """
+        key = (club, self.lie, self.wind, round(self.aim_deg, 1))
+        if key not in _CARRY_CACHE:
+            speed = TOP_SPEED[club] * LIE_FACTOR.get(self.lie, 1.0)
+            launch = golf.impact(golf.club(club), speed)
+            ball = golf.golf_ball(launch.omega_radps, wind=self.wind)
+            flight = fly(ball, golf.launch_state(launch, key[3]), 0.02)
+            _CARRY_CACHE[key] = math.hypot(flight.landing[X], flight.landing[Y])
+        return _CARRY_CACHE[key]
+
+    def _suggest_club(self) -> str:
+        """The shortest club whose full carry reaches the pin; the driver when none does."""
+        need = self.distance_to_pin
+        for name in reversed(CLUB_ORDER):
+            if self.expected_carry(name) >= need:
+                return name
+        return CLUB_ORDER[0]
+
+    # --- the tick ----------------------------------------------------------------------
+    def step(self, commands: Sequence[Command], dt: float) -> None:
+        self.events = []
+        for name, value in commands:
+            self._command(name, value)
+        if self.phase in ("aim", "power", "accuracy"):
+            turn = (("aim_left" in self.holds) - ("aim_right" in self.holds)) * AIM_RATE * dt
+            self.aim_deg = (self.aim_deg + turn + 180.0) % 360.0 - 180.0
+        if self.phase == "power":
+            self.meter_t += dt
+            if self.meter_t >= 2.0 * self._power_time:
+                self.phase = "aim"  # the meter ran out: no swing
+                self.meter_t = 0.0
+        elif self.phase == "accuracy":
+            self.meter_t += dt
+            if self.meter_t >= ACCURACY_TIME:
+                self.accuracy = -ACCURACY_RANGE
+                self._hit()
+        elif self.phase == "flight":
+            self._fly(dt)
+        elif self.phase == "roll":
+            for _ in range(ROLL_SUBSTEPS):
+                if self.phase != "roll":
+                    break
+                self._roll(dt / ROLL_SUBSTEPS)
+        self.ticks += 1
+
+    @property
+    def meter(self) -> float:
+        """Where the swing meter's marker is: power in [0, 1], then accuracy in [-0.25, 0.25]."""
+        if self.phase == "power":
+            t = self.meter_t / self._power_time
+            return t if t <= 1.0 else max(2.0 - t, 0.0)
+        if self.phase == "accuracy":
+            return ACCURACY_RANGE - 2.0 * ACCURACY_RANGE * self.meter_t / ACCURACY_TIME
+        return 0.0
+
+    @property
+    def _power_time(self) -> float:
+        return PUTT_POWER_TIME if self.club == "putter" else POWER_TIME
+
+    def _command(self, name: str, value: object) -> None:
+        if name in ("aim_left", "aim_right"):
+            if value:
+                self.holds.add(name)
+            else:
+                self.holds.discard(name)
+        elif name == "aim" and self.phase == "aim":
+            assert isinstance(value, float)
+            self.aim_deg = value
+        elif name in ("club_next", "club_prev") and self.phase == "aim" and self.club != "putter":
+            i = CLUB_ORDER.index(self.club) + (-1 if name == "club_next" else 1)
+            self.club = CLUB_ORDER[min(max(i, 0), len(CLUB_ORDER) - 1)]
+        elif name == "swing":
+            self._swing_press()
+
+    def _swing_press(self) -> None:
+        if self.phase == "aim":
+            self.phase, self.meter_t = "power", 0.0
+        elif self.phase == "power":
+            self.power = self.meter
+            if self.club == "putter":
+                self._putt()
+            else:
+                self.phase, self.meter_t = "accuracy", 0.0
+        elif self.phase == "accuracy":
+            self.accuracy = self.meter
+            self._hit()
+        elif self.phase == "holed":
+            if self.hole_index + 1 < len(self.course.holes):
+                self.hole_index += 1
+                self._start_hole()
+            else:
+                self.phase = "done"
+
+    # --- shots -------------------------------------------------------------------------
+    def _begin_shot(self) -> None:
+        self.strokes += 1
+        self.shot_start = self.ball.copy()
+        self.trail = [tuple(self.ball.tolist())]
+        self.first_bounce: tuple[float, float] | None = None
+        self.apex = float(self.ball[2])
+        self.flight_t = 0.0
+        self.events.append("swing")
+
+    def _hit(self) -> None:
+        self._begin_shot()
+        speed = max(self.power, 0.05) * TOP_SPEED[self.club] * LIE_FACTOR.get(self.lie, 1.0)
+        launch = golf.impact(golf.club(self.club), speed)
+        tilt = math.radians(max(-30.0, min(30.0, self.accuracy * TILT_PER_ACCURACY)))
+        self.spin_axis = (0.0, math.cos(tilt), math.sin(tilt))
+        self.omega = launch.omega_radps
+        x, y, z = self.ball.tolist()
+        self.q = golf.launch_state(launch, self.aim_deg, (x, y, z + golf.BALL_RADIUS + 1e-3))
+        self.prev_q = self.q.copy()
+        self.phase = "flight"
+        self.last_shot = {
+            "club": golf.club(self.club).name, "power": self.power, "accuracy": self.accuracy,
+            "club_speed_mps": speed, "ball_speed_mps": launch.ball_speed_mps,
+            "launch_angle_deg": launch.launch_angle_deg, "spin_rpm": launch.spin_rpm,
+        }
+
+    def _putt(self) -> None:
+        self._begin_shot()
+        speed = max(self.power, 0.01) * PUTT_MAX_SPEED
+        a = math.radians(self.aim_deg)
+        self.rolling = golf.Roll(float(self.ball[0]), float(self.ball[1]),
+                                 speed * math.cos(a), speed * math.sin(a))
+        self.roll_t = 0.0
+        self.phase = "roll"
+        self.last_shot = {"club": "Putter", "power": self.power, "ball_speed_mps": speed}
+
+    def _ball_model(self) -> Projectile:
+        return golf.golf_ball(self.omega, spin_axis=self.spin_axis, wind=self.wind)
+
+    def _fly(self, dt: float) -> None:
+        ball = self._ball_model()
+        q0 = self.q
+        q1 = ball.step(self.flight_t, q0, dt)
+        self.flight_t += dt
+        hit = self.space.segment_query_first((float(q0[X]), float(q0[Z])),
+                                             (float(q1[X]), float(q1[Z])),
+                                             golf.BALL_RADIUS, pymunk.ShapeFilter())
+        if hit is None and q1[Z] < self.hole.height(float(q1[X])):
+            # belt and braces: never let the ball end a tick under the ground
+            hit_alpha, normal = 1.0, (0.0, 0.0, 1.0)
+        elif hit is not None:
+            nx, nz = hit.normal
+            if nz < 0.0:
+                nx, nz = -nx, -nz
+            hit_alpha, normal = hit.alpha, (nx, 0.0, nz)
+        else:
+            hit_alpha = -1.0
+            normal = (0.0, 0.0, 1.0)
+        moving_in = hit_alpha >= 0.0 and (q1[VX] * normal[0] + q1[VZ] * normal[2]) < 0.0
+        self.prev_q = q0
+        if not moving_in:
+            self.q = q1
+            self.apex = max(self.apex, float(q1[Z]))
+            self.trail.append((float(q1[X]), float(q1[Y]), float(q1[Z])))
+            if self.flight_t > MAX_FLIGHT_S or self.hole.out_of_bounds(float(q1[X]),
+                                                                         float(q1[Y])):
+                self._penalty("out_of_bounds")
+            return
+        q = q0 + hit_alpha * (q1 - q0)
+        x, y = float(q[X]), float(q[Y])
+        self.q = q
+        self.trail.append((x, y, self.hole.height(x)))
+        if self.first_bounce is None:
+            self.first_bounce = (x, y)
+            self.events.append("land")
+        if self.hole.out_of_bounds(x, y):
+            self._penalty("out_of_bounds")
+            return
+        ground_name = self.hole.ground_at(x, y)
+        ground = golf.GROUNDS[ground_name]
+        if ground.hazard:
+            self._penalty("water")
+            return
+        speed_xy = math.hypot(float(q[VX]), float(q[VY]))
+        if ground_name == "green" and golf.captured((float(q0[X]), float(q0[Y])), (x, y),
+                                                    speed_xy, self.hole.pin):
+            self._holed()
+            return
+        result = golf.bounce(q[[VX, VY, VZ]], golf.true_spin(self.omega, self.spin_axis),
+                             normal, ground)
+        v = result.velocity
+        self.events.append("bounce")
+        if float(v @ np.array(normal)) < golf.ROLL_FROM_BOUNCE:
+            self.rolling = golf.Roll(x, y, float(v[0]), float(v[1]))
+            self.roll_t = 0.0
+            self.phase = "roll"
+            return
+        self.spin_axis, self.omega = golf.book_axis(result.spin)
+        z = self.hole.height(x) + golf.BALL_RADIUS + 1e-3
+        self.q = np.array([v[0], x, v[1], y, v[2], z])
+
+    def _roll(self, h: float) -> None:
+        before = self.rolling
+        ground_name = self.hole.ground_at(before.x, before.y)
+        after = golf.roll_step(before, golf.GROUNDS[ground_name], h,
+                               self.hole.slope_at(before.x, before.y))
+        self.roll_t += h
+        self.rolling = after
+        self.trail.append((after.x, after.y, self.hole.height(after.x)))
+        if self.hole.out_of_bounds(after.x, after.y):
+            self._penalty("out_of_bounds")
+            return
+        landed_on = self.hole.ground_at(after.x, after.y)
+        if golf.GROUNDS[landed_on].hazard:
+            self._penalty("water")
+            return
+        if landed_on == "green" and golf.captured((before.x, before.y), (after.x, after.y),
+                                                  before.speed, self.hole.pin):
+            self._holed()
+            return
+        if after.stopped or self.roll_t > MAX_ROLL_S:
+            self._rest(after.x, after.y)
+
+    # --- endings -----------------------------------------------------------------------
+    def _shot_done(self, x: float, y: float) -> None:
+        start = self.shot_start
+        if self.last_shot is not None:
+            fb = self.first_bounce
+            self.last_shot.update({
+                "carry_m": math.hypot(fb[0] - start[0], fb[1] - start[1]) if fb else 0.0,
+                "total_m": math.hypot(x - float(start[0]), y - float(start[1])),
+                "apex_m": self.apex - float(start[2]),
+            })
+        self.trails.append(self.trail)
+        self.trail = []
+
+    def _rest(self, x: float, y: float) -> None:
+        self._shot_done(x, y)
+        self.events.append("stopped")
+        if self.strokes >= MAX_STROKES:
+            self._say(f"picked up after {self.strokes} strokes")
+            self._end_hole()
+            return
+        self._place(x, y)
+        self._say(f"{self.distance_to_pin:.1f} m to the pin, lie: {self.lie}")
+
+    def _penalty(self, kind: str) -> None:
+        x, y = (float(self.q[X]), float(self.q[Y])) if self.phase == "flight" else (
+            self.rolling.x, self.rolling.y)
+        self._shot_done(x, y)
+        self.strokes += 1
+        self.penalties += 1
+        self.events.append(kind)
+        drop = (float(self.shot_start[0]), float(self.shot_start[1]))
+        if kind == "water":
+            band = next((r.x_band for r in self.hole.regions
+                         if r.ground == "water" and r.x_band and r.x_band[0] <= x <= r.x_band[1]),
+                        None)
+            if band is not None:
+                drop = (band[0] - 5.0, 0.0)
+        self._say(("Water!" if kind == "water" else "Out of bounds!") + " Penalty stroke, drop.")
+        if self.strokes >= MAX_STROKES:
+            self._end_hole()
+            return
+        self._place(*drop)
+
+    def _holed(self) -> None:
+        pin = self.hole.pin
+        self.ball = np.array([pin[0], pin[1], self.hole.height(pin[0])])
+        self._shot_done(pin[0], pin[1])
+        self.events.append("holed")
+        diff = self.strokes - self.hole.par
+        names = {-3: "Albatross!", -2: "Eagle!", -1: "Birdie!", 0: "Par", 1: "Bogey",
+                 2: "Double bogey"}
+        self._say(f"In the cup in {self.strokes}: {names.get(diff, f'{diff:+d}')}")
+        self._end_hole()
+
+    def _end_hole(self) -> None:
+        self.scores.append(self.strokes)
+        self.phase = "holed"
+
+    def _say(self, message: str) -> None:
+        self.message = message
+        self.message_tick = self.ticks
+
+    # --- for the view ------------------------------------------------------------------
+    def ball_position(self, alpha: float = 1.0) -> tuple[float, float, float]:
+        if self.phase == "flight":
+            p, q = self.prev_q, self.q
+            return (float(p[X] + (q[X] - p[X]) * alpha), float(p[Y] + (q[Y] - p[Y]) * alpha),
+                    float(p[Z] + (q[Z] - p[Z]) * alpha))
+        if self.phase == "roll":
+            r = self.rolling
+            return (r.x, r.y, self.hole.height(r.x))
+        return (float(self.ball[0]), float(self.ball[1]), float(self.ball[2]))
+
+    # --- outcome -----------------------------------------------------------------------
+    def summary(self) -> dict[str, object]:
+        played = self.course.holes[:len(self.scores)]
+        return {
+            "course": self.course.name,
+            "hole": self.hole_index + 1,
+            "phase": self.phase,
+            "strokes": self.strokes,
+            "scores": list(self.scores),
+            "total": sum(self.scores),
+            "to_par": sum(self.scores) - sum(h.par for h in played),
+            "penalties": self.penalties,
+            "finished": self.phase == "done",
+            "last_shot": dict(self.last_shot) if self.last_shot else None,
+        }
+
+    def state_values(self) -> list[float]:
+        values = [float(self.ticks), float(self.hole_index), float(self.strokes),
+                  float(PHASES.index(self.phase)), float(len(self.scores)), float(sum(self.scores)),
+                  float(self.penalties), self.aim_deg, self.meter_t, self.power, self.accuracy,
+                  float(CLUB_ORDER.index(self.club)) if self.club in CLUB_ORDER else -1.0,
+                  *self.ball.tolist()]
+        if self.phase == "flight":
+            values += [*self.q.tolist(), self.omega, *self.spin_axis, self.flight_t]
+        elif self.phase == "roll":
+            r = self.rolling
+            values += [r.x, r.y, r.vx, r.vy, self.roll_t]
+        return values

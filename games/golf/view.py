@@ -1,0 +1,313 @@
+"""Golf, drawn: a side view (x-z) that follows the ball, a top-view inset (x-y) of the
+hole, a top view of the green for putting, the swing meter, the HUD and the scorecard."""
+
+from __future__ import annotations
+
+import math
+
+import pygame
+
+from games.engine import widgets as w
+from games.engine.assets import font
+from games.engine.camera import Camera
+from games.engine.commands import Command
+from games.engine.game import View
+from physics import golf
+
+from .course import Hole
+from .model import ACCURACY_RANGE, PUTT_MAX_SPEED, TOP_SPEED, Golf
+
+COLORS = {
+    "tee": (120, 185, 95), "fairway": (95, 170, 80), "rough": (55, 115, 55),
+    "green": (130, 210, 115), "bunker": (225, 205, 150), "water": (60, 115, 205),
+}
+SKY_TOP, SKY_BOTTOM = (80, 130, 200), (185, 215, 240)
+SOIL = (70, 118, 62)
+FLAG = (230, 60, 60)
+BANNER_TICKS = 60  # 3 s of game time
+
+
+class GolfView(View):
+    game: Golf
+
+    def __init__(self, game: Golf) -> None:
+        super().__init__(game)
+        self.inset_camera: Camera | None = None
+        self._sky: pygame.Surface | None = None
+        self._runs: tuple[int, list[tuple[float, float, str]]] | None = None
+
+    # --- helpers -------------------------------------------------------------------------
+    def _sky_for(self, size: tuple[int, int]) -> pygame.Surface:
+        if self._sky is None or self._sky.get_size() != size:
+            self._sky = pygame.Surface(size)
+            for y in range(size[1]):
+                f = y / max(size[1] - 1, 1)
+                c = tuple(round(a + (b - a) * f) for a, b in zip(SKY_TOP, SKY_BOTTOM, strict=True))
+                pygame.draw.line(self._sky, c, (0, y), (size[0], y))
+        return self._sky
+
+    def _ground_runs(self, hole: Hole) -> list[tuple[float, float, str]]:
+        """Stretches of the centre line with one kind of ground, for the side view."""
+        key = self.game.hole_index
+        if self._runs is None or self._runs[0] != key:
+            runs: list[tuple[float, float, str]] = []
+            x = hole.x_min
+            while x < hole.x_max:
+                name = hole.ground_at(x, 0.0)
+                if runs and runs[-1][2] == name:
+                    runs[-1] = (runs[-1][0], x + 1.0, name)
+                else:
+                    runs.append((x, x + 1.0, name))
+                x += 1.0
+            self._runs = (key, runs)
+        return self._runs[1]
+
+    def _on_green_view(self) -> bool:
+        g = self.game
+        return (g.phase in ("aim", "power") and g.club == "putter") or (
+            g.phase == "roll" and g.hole.ground_at(g.rolling.x, g.rolling.y) == "green"
+            and g.last_shot is not None and g.last_shot.get("club") == "Putter")
+
+    # --- drawing -------------------------------------------------------------------------
+    def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        g = self.game
+        width, height = surface.get_size()
+        ball = g.ball_position(alpha)
+        if self._on_green_view():
+            self._green(surface, ball)
+        else:
+            self._side(surface, ball)
+        inset = pygame.Rect(width - min(380, width // 3) - 10, 10, min(380, width // 3),
+                            min(150, height // 4))
+        self._inset(surface, inset, ball)
+        self._hud(surface)
+        self._meter(surface)
+        if g.phase in ("holed", "done"):
+            self._scorecard(surface)
+        elif g.ticks - g.message_tick < BANNER_TICKS and g.message:
+            w.banner(surface, g.message, 1.0 - (g.ticks - g.message_tick) / BANNER_TICKS, 30)
+
+    def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
+        g, hole = self.game, self.game.hole
+        width, height = surface.get_size()
+        surface.blit(self._sky_for((width, height)), (0, 0))
+        moving = g.phase in ("flight", "roll")
+        if moving:  # follow the ball
+            span = 170.0
+            left = max(float(g.shot_start[0]) - 0.1 * span, ball[0] - 0.6 * span)
+        else:  # frame the ball and the pin
+            span = min(max(g.distance_to_pin + 45.0, 60.0), 420.0)
+            left = ball[0] - 0.08 * span
+        top = max([z for _, _, z in g.trail] + [ball[2], 0.0]) + 6.0
+        base = min(z for _, z in hole.profile) - 1.0
+        scale = min(width / span, height * 0.62 / max(top - base, 1.0))
+        cam = Camera(surface.get_rect(), scale)
+        cam.center = (left + width / scale / 2, base + 0.22 * height / scale)
+        # ground: soil below the profile, then a strip coloured by the kind of ground
+        pts = cam.points(hole.profile)
+        pygame.draw.polygon(surface, SOIL, [(0, height), (0, pts[0][1]), *pts,
+                                            (width, pts[-1][1]), (width, height)])
+        for x0, x1, name in self._ground_runs(hole):
+            a = cam.to_screen(x0, hole.height(x0))
+            b = cam.to_screen(x1, hole.height(x1))
+            pygame.draw.line(surface, COLORS[name], a, b, max(6, round(0.6 * scale)))
+        # flag and cup
+        px, pz = cam.to_screen(hole.pin[0], hole.height(hole.pin[0]))
+        pygame.draw.line(surface, (235, 235, 235), (px, pz), (px, pz - 50), 2)
+        pygame.draw.polygon(surface, FLAG, [(px, pz - 50), (px + 22, pz - 44), (px, pz - 38)])
+        # this hole's earlier shots as ghosts, the current one bright
+        ghosts = w.GhostTrails(keep=max(len(g.trails), 1))
+        for trail in g.trails:
+            ghosts.current = [(x, z) for x, _, z in trail]
+            ghosts.finish()
+        ghosts.current = [(x, z) for x, _, z in g.trail]
+        ghosts.draw(surface, cam, ghost_color=(230, 230, 250))
+        bx, bz = cam.to_screen(ball[0], ball[2])
+        pygame.draw.circle(surface, (250, 250, 250), (bx, bz - 3), 4)
+        if g.phase in ("aim", "power", "accuracy") and g.club != "putter":
+            loft = math.radians(golf.club(g.club).loft_deg)
+            length = 60
+            w.arrow(surface, (bx, bz - 3), (bx + length * math.cos(loft) * math.cos(
+                math.radians(g.aim_deg)), bz - 3 - length * math.sin(loft)), width=2, head=8)
+
+    def _green(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
+        """Top view of the green for putting: cup, ball, aim line and the slope."""
+        g, hole = self.game, self.game.hole
+        width, height = surface.get_size()
+        surface.fill(COLORS["rough"])
+        cx, cy, r = hole.green.circle or (hole.pin[0], hole.pin[1], 10.0)
+        span_x = abs(ball[0] - hole.pin[0]) + 6.0
+        span_y = abs(ball[1] - hole.pin[1]) + 6.0
+        mid = ((ball[0] + hole.pin[0]) / 2, (ball[1] + hole.pin[1]) / 2)
+        scale = min(width / (span_x * 1.6), height / (span_y * 1.6), 120.0)
+        cam = Camera(surface.get_rect(), scale, mid)
+        pygame.draw.circle(surface, COLORS["fairway"], cam.to_screen(cx, cy), (r + 2.0) * scale)
+        pygame.draw.circle(surface, COLORS["green"], cam.to_screen(cx, cy), r * scale)
+        for region in hole.regions:
+            if region.ground in ("bunker", "water") and region.circle:
+                bx, by, br = region.circle
+                pygame.draw.circle(surface, COLORS[region.ground], cam.to_screen(bx, by),
+                                   br * scale)
+        cup = cam.to_screen(*hole.pin)
+        pygame.draw.circle(surface, (20, 20, 20), cup, max(golf.CUP_RADIUS * scale, 4))
+        pygame.draw.line(surface, (235, 235, 235), cup, (cup[0], cup[1] - 40), 2)
+        pygame.draw.polygon(surface, FLAG, [(cup[0], cup[1] - 40), (cup[0] + 18, cup[1] - 35),
+                                            (cup[0], cup[1] - 30)])
+        trail = g.trail if g.phase == "roll" else []
+        if len(trail) > 1:
+            pygame.draw.lines(surface, (250, 250, 250), False,
+                              cam.points((x, y) for x, y, _ in trail), 2)
+        bpos = cam.to_screen(ball[0], ball[1])
+        if g.phase in ("aim", "power"):
+            a = math.radians(g.aim_deg)
+            roll = golf.GROUNDS["green"].stopping_distance(
+                PUTT_MAX_SPEED * (g.meter if g.phase == "power" else 0.5))
+            end = cam.to_screen(ball[0] + roll * math.cos(a), ball[1] + roll * math.sin(a))
+            pygame.draw.line(surface, (250, 240, 150), bpos, end, 2)
+        pygame.draw.circle(surface, (250, 250, 250), bpos, max(golf.BALL_RADIUS * scale, 4))
+        gx, gy = hole.slope_at(ball[0], ball[1])
+        slope = math.hypot(gx, gy)
+        if slope > 0:
+            sx, sy = 60, surface.get_height() - 110
+            dx, dy = -30 * gx / slope, 30 * gy / slope  # downhill, screen y down
+            w.arrow(surface, (sx - dx, sy - dy), (sx + dx, sy + dy), (240, 240, 255), 3)
+            w.text(surface, f"downhill {100 * slope:.1f} %", (sx, sy + 36), 16, anchor="midtop")
+        w.text(surface, f"putt: {g.distance_to_pin:.1f} m to the cup",
+               (width // 2, 12), 22, w.WHITE, "midtop", True)
+
+    def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
+               ball: tuple[float, float, float]) -> None:
+        """Top view of the whole hole: fairway, hazards, green, the shots and the ball."""
+        g, hole = self.game, self.game.hole
+        box = pygame.Surface(rect.size)
+        box.fill(COLORS["rough"])
+        cam = Camera.fit(box.get_rect(), hole.x_min, -hole.out_of_bounds_y, hole.x_max,
+                         hole.out_of_bounds_y, margin=0.01)
+        self.inset_camera = Camera(rect, cam.scale, cam.center)
+        left, top = cam.to_screen(hole.x_min, hole.fairway_half_width)
+        right, bottom = cam.to_screen(hole.x_max, -hole.fairway_half_width)
+        pygame.draw.rect(box, COLORS["fairway"], (left, top, right - left, bottom - top))
+        for region in hole.regions:
+            color = COLORS[region.ground]
+            if region.x_band:
+                x0, _ = cam.to_screen(region.x_band[0], 0.0)
+                x1, _ = cam.to_screen(region.x_band[1], 0.0)
+                pygame.draw.rect(box, color, (x0, 0, max(x1 - x0, 1), rect.height))
+            elif region.circle:
+                cx, cy, r = region.circle
+                pygame.draw.circle(box, color, cam.to_screen(cx, cy), max(r * cam.scale, 2))
+        for trail in [*g.trails, g.trail]:
+            if len(trail) > 1:
+                pygame.draw.lines(box, (240, 240, 250), False,
+                                  cam.points((x, y) for x, y, _ in trail), 1)
+        pygame.draw.circle(box, FLAG, cam.to_screen(*hole.pin), 3)
+        bpos = cam.to_screen(ball[0], ball[1])
+        if g.phase in ("aim", "power", "accuracy"):
+            a = math.radians(g.aim_deg)
+            aim_len = min(g.distance_to_pin, 250.0)
+            end = cam.to_screen(ball[0] + aim_len * math.cos(a), ball[1] + aim_len * math.sin(a))
+            pygame.draw.line(box, (250, 240, 150), bpos, end, 1)
+        pygame.draw.circle(box, (255, 255, 255), bpos, 3)
+        surface.blit(box, rect)
+        pygame.draw.rect(surface, w.WHITE, rect, 1)
+        w.text(surface, "top view: click to aim", (rect.left + 4, rect.bottom + 2), 14)
+
+    def _hud(self, surface: pygame.Surface) -> None:
+        g, hole = self.game, self.game.hole
+        club = "Putter" if g.club == "putter" else golf.club(g.club).name
+        lines = [
+            f"hole {g.hole_index + 1}/{len(g.course.holes)}: {hole.name}, par {hole.par}",
+            f"strokes {g.strokes}   round {sum(g.scores):d} ({self._to_par():+d})",
+            f"{g.distance_to_pin:.1f} m to the pin   lie: {g.lie}",
+            f"wind {math.hypot(*g.wind):.1f} m/s",
+        ]
+        if g.club != "putter":
+            carry = g.expected_carry(g.club)
+            lines.append(f"club {club}: full carry {carry:.0f} m (Up/Down)")
+        else:
+            lines.append("club Putter")
+        rect = w.panel(surface, lines, (10, 10), title=g.course.name)
+        # wind arrow beside its line, in the top-view sense (x right, +y up)
+        wx, wy = g.wind
+        size = math.hypot(wx, wy)
+        if size > 0:
+            line_h = font(17).get_linesize()
+            cx, cy = rect.right + 24, rect.top + 5 + 4.5 * line_h
+            k = 24.0 / max(size, 2.0)
+            w.arrow(surface, (cx - k * wx / 2, cy + k * wy / 2), (cx + k * wx / 2, cy - k * wy / 2),
+                    (240, 240, 255), 3, 8)
+        shot = g.last_shot
+        if shot and "total_m" in shot:
+            rows = [f"{shot['club']}: ball speed {shot['ball_speed_mps']:.1f} m/s"]
+            if "launch_angle_deg" in shot:
+                rows += [f"launch {shot['launch_angle_deg']:.1f} deg, spin "
+                         f"{shot['spin_rpm']:.0f} rpm",
+                         f"carry {shot['carry_m']:.1f} m, apex {shot['apex_m']:.1f} m"]
+            rows.append(f"total {shot['total_m']:.1f} m")
+            w.panel(surface, rows, (10, rect.bottom + 8), 16, title="last shot")
+        w.text(surface, "H: help", (surface.get_width() - 10, surface.get_height() - 6), 14,
+               anchor="bottomright")
+
+    def _to_par(self) -> int:
+        g = self.game
+        return sum(g.scores) - sum(h.par for h in g.course.holes[:len(g.scores)])
+
+    def _meter(self, surface: pygame.Surface) -> None:
+        """The swing meter: power from 0 to 1 on the right of the sweet spot, accuracy around it."""
+        g = self.game
+        width, height = surface.get_size()
+        bar = pygame.Rect(0, 0, min(520, width - 40), 22)
+        bar.midbottom = (width // 2, height - 28)
+        pygame.draw.rect(surface, w.PANEL, bar, border_radius=5)
+        lo = -ACCURACY_RANGE
+
+        def at(v: float) -> int:
+            return bar.left + round((v - lo) / (1.0 - lo) * bar.width)
+
+        zone = pygame.Rect(at(-0.03), bar.top, at(0.03) - at(-0.03), bar.height)
+        pygame.draw.rect(surface, (90, 200, 90), zone)
+        if g.phase in ("power", "accuracy") or g.power > 0:
+            fill = pygame.Rect(at(0.0), bar.top + 4, at(g.power if g.phase != "power" else
+                                                         g.meter) - at(0.0), bar.height - 8)
+            pygame.draw.rect(surface, (240, 170, 60), fill)
+        if g.phase in ("power", "accuracy"):
+            x = at(g.meter)
+            pygame.draw.line(surface, w.WHITE, (x, bar.top - 4), (x, bar.bottom + 4), 3)
+        pygame.draw.rect(surface, w.WHITE, bar, 1, border_radius=5)
+        hint = {"aim": "Space: start the swing", "power": "Space: set the power",
+                "accuracy": "Space: hit at the green mark", "flight": "", "roll": "",
+                "holed": "Space: next hole", "done": "round over: R plays again"}[g.phase]
+        if g.club == "putter" and g.phase in ("aim", "power"):
+            hint = {"aim": "Space: start the putt", "power": "Space: set the pace"}[g.phase]
+        top_speed = PUTT_MAX_SPEED if g.club == "putter" else TOP_SPEED[g.club]
+        label = f"power {100 * (g.meter if g.phase == 'power' else g.power):.0f} % of " \
+                f"{top_speed:.0f} m/s   {hint}"
+        w.text(surface, label, (bar.centerx, bar.top - 6), 16, anchor="midbottom")
+
+    def _scorecard(self, surface: pygame.Surface) -> None:
+        g = self.game
+        rows = [("hole", "par   score")]
+        for i, hole in enumerate(g.course.holes):
+            score = str(g.scores[i]) if i < len(g.scores) else "-"
+            rows.append((f"{i + 1} {hole.name}", f"{hole.par:>3}   {score:>5}"))
+        rows.append(("total", f"{g.course.par:>3}   {sum(g.scores):>5}  ({self._to_par():+d})"))
+        rows.append(("", ""))
+        rows.append(("", g.message))
+        rows.append(("", "Space: next hole" if g.phase == "holed" else "R: play again"))
+        w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2), 20,
+                title="Scorecard")
+
+    # --- mouse ---------------------------------------------------------------------------
+    def mouse_commands(self, event: pygame.event.Event,
+                       surface: pygame.Surface) -> list[Command]:
+        if event.type == pygame.MOUSEWHEEL:
+            return [("club_next" if event.y > 0 else "club_prev", None)]
+        if event.type != pygame.MOUSEBUTTONDOWN or event.button != 1:
+            return []
+        cam = self.inset_camera
+        if cam is not None and cam.rect.collidepoint(event.pos):
+            x, y = cam.to_world(*event.pos)
+            g = self.game
+            angle = math.degrees(math.atan2(y - float(g.ball[1]), x - float(g.ball[0])))
+            return [("aim", round(angle, 3))]
+        return [("swing", None)]
