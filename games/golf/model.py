@@ -68,12 +68,13 @@ class Golf(Game):
     description = "Chapter 7's club impact and ball flight: play a round, bounce, roll and putt"
     dt = DT
     commands = (
-        CommandSpec("club_next", "press", "longer club", ("up",)),
+        CommandSpec("club_next", "press", "longer club (or the mouse wheel)", ("up",)),
         CommandSpec("club_prev", "press", "shorter club", ("down",)),
         CommandSpec("aim_left", "hold", "aim left", ("left", "a")),
         CommandSpec("aim_right", "hold", "aim right", ("right", "d")),
         CommandSpec("swing", "press",
-                    "swing: start, set power, set accuracy (putts: start, set power); continue",
+                    "swing (or click): start, set power, hit at the green mark;"
+                    " putts: start, set pace",
                     ("space", "return")),
         CommandSpec("aim", "value", "aim direction, deg from +x (mouse in the top view)",
                     low=-180.0, high=180.0),
