@@ -5,12 +5,17 @@ from __future__ import annotations
 from .engine.game import Game, View
 from .golf import GAME as GOLF
 from .golf import VIEW as GOLF_VIEW
+from .paddle import CLASSIC_GAME, CLASSIC_VIEW
+from .paddle import GAME as PADDLE
+from .paddle import VIEW as PADDLE_VIEW
 from .projectile import GAME as PROJECTILE
 from .projectile import VIEW as PROJECTILE_VIEW
 
 GAMES: dict[str, tuple[type[Game], type[View]]] = {
     GOLF.name: (GOLF, GOLF_VIEW),
     PROJECTILE.name: (PROJECTILE, PROJECTILE_VIEW),
+    PADDLE.name: (PADDLE, PADDLE_VIEW),
+    CLASSIC_GAME.name: (CLASSIC_GAME, CLASSIC_VIEW),
 }
 
 

@@ -219,9 +219,11 @@ def thumbnail(classes: GameClasses, size: tuple[int, int] = (256, 144)) -> pygam
 
 
 def row_rects(surface: pygame.Surface, count: int) -> list[pygame.Rect]:
+    """One row per game, as tall as fits (at most 160 px) between the title and the footer."""
     width = min(surface.get_width() - 80, 900)
     left = (surface.get_width() - width) // 2
-    return [pygame.Rect(left, 130 + i * 170, width, 160) for i in range(count)]
+    pitch = min(170, max((surface.get_height() - 170) // max(count, 1), 40))
+    return [pygame.Rect(left, 125 + i * pitch, width, pitch - 10) for i in range(count)]
 
 
 def draw_launcher(surface: pygame.Surface, games: Mapping[str, GameClasses],
@@ -237,12 +239,20 @@ def draw_launcher(surface: pygame.Surface, games: Mapping[str, GameClasses],
         if chosen:
             pygame.draw.rect(surface, w.ACCENT, rect, 2, border_radius=8)
         thumb = thumbnails.get(name)
+        th = rect.height - 16
         if thumb is not None:
+            if thumb.get_height() != th:
+                thumb = pygame.transform.smoothscale(thumb, (round(th * 16 / 9), th))
             surface.blit(thumb, (rect.left + 8, rect.top + 8))
-        x = rect.left + 280
-        w.text(surface, game_cls.title, (x, rect.top + 20), 30, w.WHITE, bold=True)
-        w.text(surface, game_cls.description, (x, rect.top + 62), 18)
-        w.text(surface, f"python -m games play {name}", (x, rect.top + 92), 16, (150, 160, 180))
+        x = rect.left + 24 + round(th * 16 / 9)
+        big = rect.height >= 120
+        w.text(surface, game_cls.title, (x, rect.top + (20 if big else 8)), 30 if big else 22,
+               w.WHITE, bold=True)
+        w.text(surface, game_cls.description, (x, rect.top + (62 if big else 36)),
+               18 if big else 15)
+        if big:
+            w.text(surface, f"python -m games play {name}", (x, rect.top + 92), 16,
+                   (150, 160, 180))
     w.text(surface, "Up/Down or mouse to choose, Enter or click to play, Esc to quit",
            (surface.get_width() // 2, surface.get_height() - 16), 18, anchor="midbottom")
 

@@ -61,6 +61,15 @@ SOUNDS = {
     "hit": dict(freq=660.0, seconds=0.35, volume=0.4, sweep=600.0),
     "bounce": dict(freq=440.0, seconds=0.08, volume=0.4, noise=0.2),
     "click": dict(freq=1200.0, seconds=0.03, volume=0.2),
+    "swing": dict(freq=300.0, seconds=0.12, volume=0.4, noise=0.7, sweep=-800.0),
+    "holed": dict(freq=520.0, seconds=0.5, volume=0.4, sweep=300.0),
+    "water": dict(freq=120.0, seconds=0.4, volume=0.5, noise=0.9),
+    "paddle": dict(freq=220.0, seconds=0.07, volume=0.5, noise=0.1),
+    "wall": dict(freq=880.0, seconds=0.04, volume=0.25),
+    "brick": dict(freq=660.0, seconds=0.06, volume=0.35, noise=0.2),
+    "broken": dict(freq=330.0, seconds=0.15, volume=0.4, noise=0.6, sweep=-500.0),
+    "power": dict(freq=440.0, seconds=0.3, volume=0.35, sweep=1200.0),
+    "lost": dict(freq=300.0, seconds=0.5, volume=0.4, sweep=-400.0),
 }
 
 

@@ -118,13 +118,14 @@ def _variance(surface: pygame.Surface) -> float:
 def test_every_game_renders_a_non_blank_picture(name: str, tmp_path) -> None:  # type: ignore[no-untyped-def]
     init_headless()
     game_cls, view_cls = GAMES[name]
+    press = next((s.name for s in game_cls.commands if s.kind == "press"), None)
     for size in ((1280, 720), (640, 480), (320, 240)):
         game = game_cls()
         session = Session(game, 3)
         view = view_cls(game)
         surface = pygame.Surface(size)
         for tick in range(60):
-            session.tick([("fire", None)] if tick == 5 else [])
+            session.tick([(press, None)] if tick == 5 and press else [])
             view.draw(surface, 0.5)
         assert _variance(surface) > 10.0
     pygame.image.save(surface, str(tmp_path / "shot.png"))

@@ -1,0 +1,108 @@
+"""The book's PaddleGame, playable: classic.py's exact rules behind the engine's contract."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import ClassVar
+
+import pygame
+
+from games.engine import widgets as w
+from games.engine.camera import Camera
+from games.engine.commands import Command, CommandSpec
+from games.engine.game import Game, Setting, View
+
+from .classic import DT, HEIGHT, PADDLE_FACE, PADDLE_HALF, PADDLE_RANGE, RADIUS, WIDTH
+from .classic import ClassicPaddle as Rules
+
+SLIDER_SPEED = 150.0
+"""px/s while paddle_up/paddle_down is held (the book moves a slider)."""
+
+
+class ClassicPaddleGame(Game):
+    name = "paddle-classic"
+    title = "PaddleGame (the book's rules)"
+    description = "The book's chapter 6 PaddleGame exactly: mirror bounces in a 300 x 200 px box"
+    dt = DT
+    commands = (
+        CommandSpec("paddle_up", "hold", "move the paddle up", ("up", "w")),
+        CommandSpec("paddle_down", "hold", "move the paddle down", ("down", "s")),
+        CommandSpec("paddle", "value", "paddle centre, px (mouse)", low=PADDLE_RANGE[0],
+                    high=PADDLE_RANGE[1]),
+    )
+    defaults: ClassVar[Mapping[str, Setting]] = {"vx": 100.0, "vz": -80.0, "paddle": 100.0}
+
+    def __init__(self, settings: Mapping[str, object] | None = None) -> None:
+        super().__init__(settings)
+        self.reset(0)
+
+    def reset(self, seed: int) -> None:
+        self.seed = seed
+        vx, vz, pz = (float(self.settings[k]) for k in ("vx", "vz", "paddle"))
+        self.rules = Rules(vx=vx, vz=vz)
+        self.rules.set_paddle(pz)
+        self.holds: set[str] = set()
+        self.events = []
+
+    def step(self, commands: Sequence[Command], dt: float) -> None:
+        self.events = []
+        r = self.rules
+        for name, value in commands:
+            if name == "paddle":
+                assert isinstance(value, float)
+                r.set_paddle(value)
+            elif value:
+                self.holds.add(name)
+            else:
+                self.holds.discard(name)
+        move = ("paddle_up" in self.holds) - ("paddle_down" in self.holds)
+        r.set_paddle(r.paddle_z + move * SLIDER_SPEED * dt)
+        before = len(r.events)
+        r.step()
+        self.events = ["paddle" if kind == "paddle" else "wall"
+                       for _, kind, _, _ in r.events[before:]]
+
+    def summary(self) -> dict[str, object]:
+        r = self.rules
+        return {"ticks": r.ticks, "stopped": r.stopped, "x_px": r.x, "z_px": r.z,
+                "returns": sum(1 for e in r.events if e[1] == "paddle"),
+                "events": [list(e) for e in r.events]}
+
+    def state_values(self) -> list[float]:
+        r = self.rules
+        return [float(r.ticks), float(r.stopped), r.x, r.z, r.vx, r.vz, r.paddle_z,
+                float(len(r.events))]
+
+
+class ClassicPaddleView(View):
+    game: ClassicPaddleGame
+
+    def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        r = self.game.rules
+        surface.fill((235, 235, 228))
+        area = surface.get_rect().inflate(-40, -90).move(0, 25)
+        cam = Camera.fit(area, 0.0, 0.0, WIDTH, HEIGHT, margin=0.0)
+        box = cam.points([(0, 0), (WIDTH, 0), (WIDTH, HEIGHT), (0, HEIGHT)])
+        pygame.draw.polygon(surface, (255, 255, 255), box)
+        pygame.draw.lines(surface, (40, 40, 40), False, box[:4], 2)
+        x0, y0 = cam.to_screen(PADDLE_FACE - 10, r.paddle_z + PADDLE_HALF)
+        pygame.draw.rect(surface, (40, 90, 200),
+                         (x0, y0, 10 * cam.scale, 2 * PADDLE_HALF * cam.scale))
+        bx, bz = cam.to_screen(r.x, r.z)
+        pygame.draw.circle(surface, (200, 40, 40), (bx, bz), RADIUS * cam.scale)
+        status = "stopped: the ball got past the paddle (R restarts)" if r.stopped else "playing"
+        w.text(surface, f"{self.game.title}   tick {r.ticks}   vx {r.vx:+.0f} vz {r.vz:+.0f}"
+               f" px/s   returns {sum(1 for e in r.events if e[1] == 'paddle')}   {status}",
+               (12, 12), 18, (30, 30, 30))
+        w.text(surface, "Up/Down or the mouse move the paddle; the ball must be wholly inside"
+               " it to bounce (the book's rule).   H: help", (12, surface.get_height() - 8), 15,
+               (60, 60, 60), "bottomleft")
+
+    def mouse_commands(self, event: pygame.event.Event,
+                       surface: pygame.Surface) -> list[Command]:
+        if event.type != pygame.MOUSEMOTION:
+            return []
+        area = surface.get_rect().inflate(-40, -90).move(0, 25)
+        cam = Camera.fit(area, 0.0, 0.0, WIDTH, HEIGHT, margin=0.0)
+        _, z = cam.to_world(*event.pos)
+        return [("paddle", round(min(max(z, PADDLE_RANGE[0]), PADDLE_RANGE[1]), 3))]

@@ -1,0 +1,591 @@
+"""Paddle: chapter 6's collisions with mass, restitution, friction and spin, as breakout.
+
+The arena is 16 m x 10 m, open at the bottom. Balls (0.1 kg, radius 0.15 m,
+solid spheres in 2-D with a spin about z) bounce off the walls, the bricks,
+the paddle (1 kg, driven by the player, speed-limited) and each other.
+
+pymunk supplies the contact geometry: a swept circle query along each ball's
+path finds the first wall, brick or paddle it would touch and the contact
+normal (so no speed can tunnel through anything: the path is tested whole,
+not sampled), and circle-circle contact sets find touching balls and paddle
+overlaps. The response is physics/collision.py's: the line-of-action impulse
+with the paddle's mass and current velocity (a paddle moving into the ball
+sends it back faster), restitution per surface, and the Coulomb friction
+impulse that turns the paddle's sideways motion into spin and sideways
+velocity, and a spinning ball's contact velocity into "english" off a wall.
+
+Game rules on top (not physics, and said so): the ball's speed is raised to
+a floor that grows 2 % per paddle hit and capped at 20 m/s, and after any
+hit a ball is kept from going nearly flat (friction at the side walls would
+otherwise bleed its vertical speed away until it shuttles sideways forever).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+import pymunk
+
+from games.engine.assets import asset_dir
+from games.engine.commands import Command, CommandSpec
+from games.engine.game import Game, Setting
+from physics.collision import SOLID_SPHERE, Body, contact_impulse
+
+WIDTH, HEIGHT = 16.0, 10.0
+BALL_RADIUS = 0.15
+BALL_MASS = 0.1
+PADDLE_MASS = 1.0
+PADDLE_HEIGHT = 0.3
+PADDLE_WIDTH = 2.0
+WIDE_PADDLE = 3.0
+PADDLE_BAND = (0.6, 1.8)
+"""Heights (m) the paddle's centre may move between."""
+PADDLE_MAX_SPEED = 14.0
+MAX_BALL_SPEED = 20.0
+SPEED_UP = 1.02
+MIN_UPWARD = 0.3
+"""A ball leaving the paddle keeps at least this fraction of its speed upward (game rule)."""
+MIN_VERTICAL = 0.2
+"""After any hit a ball keeps at least this fraction of its speed vertical, so friction at
+the side walls cannot leave it shuttling flat between them forever (game rule)."""
+BRICK_W, BRICK_H = 1.1, 0.45
+BRICK_PITCH_X, BRICK_PITCH_Y = 1.2, 0.55
+BRICK_TOP = 9.3
+CAPSULE_SPEED = 3.0
+WIDE_TICKS = 15 * 60
+STICKY_CATCHES = 3
+STICK_TICKS = 3 * 60
+LIVES = 3
+SURFACES = {  # (restitution, friction): game-tuning values
+    "wall": (0.95, 0.05),
+    "brick": (0.9, 0.1),
+    "paddle": (0.9, 0.4),
+    "ball": (0.95, 0.1),
+}
+POWER_UPS = {"M": "multi", "W": "wide", "S": "sticky"}
+BALL_FILTER = pymunk.ShapeFilter(group=1)
+PHASES = ("play", "over", "won")
+
+
+@dataclass
+class Ball:
+    x: float
+    y: float
+    vx: float
+    vy: float
+    spin: float = 0.0
+    """rad/s about +z (counter-clockwise)"""
+    angle: float = 0.0
+    """rad, the ball's orientation, for drawing its spin"""
+    stuck: float | None = None
+    """x offset on the paddle while held by it (serve or sticky)"""
+    stuck_ticks: int = 0
+
+    @property
+    def speed(self) -> float:
+        return math.hypot(self.vx, self.vy)
+
+
+@dataclass
+class Brick:
+    x: float
+    y: float
+    hp: int
+    power: str | None
+    shape: pymunk.Poly | None = None
+
+
+@dataclass
+class Contact:
+    """A resolved hit, for the overlay: point, normal (ball to surface), impulse (N*s)."""
+
+    x: float
+    y: float
+    nx: float
+    ny: float
+    impulse: float
+    tick: int
+
+
+@dataclass
+class Capsule:
+    x: float
+    y: float
+    kind: str
+
+
+@dataclass
+class Level:
+    name: str
+    serve_mps: float
+    rows: tuple[str, ...]
+
+
+def load_levels(name: str = "paddle") -> tuple[Level, ...]:
+    """Read ``assets/levels/NAME.json``; ValueError naming what is wrong."""
+    path = asset_dir() / "levels" / f"{name}.json"
+    data = json.loads(path.read_text(encoding="utf-8"))
+    levels = []
+    for i, raw in enumerate(data.get("levels", [])):
+        rows = raw.get("rows")
+        if not isinstance(rows, list) or not rows or any(
+                not isinstance(r, str) or len(r) != 13 or set(r) - set(".123MWS") for r in rows):
+            raise ValueError(f"{path.name}: levels[{i}].rows must be strings of 13 of '.123MWS'")
+        speed = raw.get("serve_mps")
+        if not isinstance(speed, int | float) or not 2.0 <= speed <= MAX_BALL_SPEED:
+            raise ValueError(f"{path.name}: levels[{i}].serve_mps must be 2-20 m/s")
+        levels.append(Level(str(raw.get("name", f"Level {i + 1}")), float(speed), tuple(rows)))
+    if not levels:
+        raise ValueError(f"{path.name}: no levels")
+    return tuple(levels)
+
+
+@dataclass
+class Paddle:
+    x: float = WIDTH / 2
+    y: float = 1.0
+    vx: float = 0.0
+    vy: float = 0.0
+    width: float = PADDLE_WIDTH
+    target: tuple[float, float] | None = None
+    holds: set[str] = field(default_factory=set)
+
+
+class PaddleGame(Game):
+    name = "paddle"
+    title = "Paddle"
+    description = "Chapter 6's impulses with mass, restitution, friction and spin, as breakout"
+    dt = 1.0 / 60.0
+    commands = (
+        CommandSpec("move_left", "hold", "paddle left", ("left", "a")),
+        CommandSpec("move_right", "hold", "paddle right", ("right", "d")),
+        CommandSpec("move_up", "hold", "paddle up (hit harder)", ("up", "w")),
+        CommandSpec("move_down", "hold", "paddle down", ("down", "s")),
+        CommandSpec("launch", "press", "launch a held ball (or click)", ("space", "return")),
+        CommandSpec("overlay", "press", "show contact normals and impulses", ("v",)),
+        CommandSpec("target_x", "value", "paddle target x, m (mouse)", low=0.0, high=WIDTH),
+        CommandSpec("target_y", "value", "paddle target y, m (mouse)", low=0.0, high=HEIGHT),
+    )
+    defaults: ClassVar[Mapping[str, Setting]] = {"levels": "paddle", "autopilot": False}
+
+    def __init__(self, settings: Mapping[str, object] | None = None) -> None:
+        super().__init__(settings)
+        name = self.settings["levels"]
+        assert isinstance(name, str)
+        self.levels = load_levels(name)
+        self.reset(0)
+
+    # --- set-up ------------------------------------------------------------------------
+    def reset(self, seed: int) -> None:
+        self.seed = seed
+        self.rng = np.random.default_rng(seed)
+        self.ticks = 0
+        self.score = 0
+        self.lives = LIVES
+        self.phase = "play"
+        self.overlay = False
+        self.paddle_hits = 0
+        self.events = []
+        self.contacts: list[Contact] = []
+        self.level_index = 0
+        self._start_level()
+
+    def _start_level(self) -> None:
+        level = self.levels[self.level_index]
+        self.space = pymunk.Space()
+        s = self.space.static_body
+        for a, b in (((0, 0), (0, HEIGHT)), ((0, HEIGHT), (WIDTH, HEIGHT)),
+                     ((WIDTH, HEIGHT), (WIDTH, 0))):
+            wall = pymunk.Segment(s, a, b, 0.0)
+            wall.collision_type = 1
+            self.space.add(wall)
+        self.bricks: list[Brick] = []
+        left = (WIDTH - 13 * BRICK_PITCH_X) / 2 + BRICK_PITCH_X / 2
+        for row, line in enumerate(level.rows):
+            for col, ch in enumerate(line):
+                if ch == ".":
+                    continue
+                x, y = left + col * BRICK_PITCH_X, BRICK_TOP - row * BRICK_PITCH_Y
+                hp = int(ch) if ch.isdigit() else 1
+                shape = pymunk.Poly(s, [(x - BRICK_W / 2, y - BRICK_H / 2),
+                                        (x + BRICK_W / 2, y - BRICK_H / 2),
+                                        (x + BRICK_W / 2, y + BRICK_H / 2),
+                                        (x - BRICK_W / 2, y + BRICK_H / 2)])
+                shape.collision_type = 2
+                self.space.add(shape)
+                self.bricks.append(Brick(x, y, hp, POWER_UPS.get(ch), shape))
+        self.paddle = Paddle()
+        self.paddle_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        self.paddle_shape = pymunk.Poly.create_box(self.paddle_body,
+                                                   (PADDLE_WIDTH, PADDLE_HEIGHT))
+        self.paddle_shape.collision_type = 3
+        self._shape_width = PADDLE_WIDTH
+        self.space.add(self.paddle_body, self.paddle_shape)
+        self._sync_paddle()
+        # a circle outside the space, moved onto a ball to ask pymunk what it touches
+        self._probe_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)  # shapes hold it weakly
+        self._probe = pymunk.Circle(self._probe_body, BALL_RADIUS)
+        self.capsules: list[Capsule] = []
+        self.wide_ticks = 0
+        self.sticky = 0
+        self.balls: list[Ball] = []
+        self.serve_speed = level.serve_mps
+        self.speed_floor = level.serve_mps
+        self._serve()
+        self.banner_tick = self.ticks
+        self.banner = f"Level {self.level_index + 1}: {level.name}"
+
+    def _serve(self) -> None:
+        self.balls.append(Ball(self.paddle.x, self.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS,
+                               0.0, 0.0, stuck=0.0))
+
+    def _sync_paddle(self) -> None:
+        """Move the pymunk paddle to the model's, resizing it if its width changed."""
+        p = self.paddle
+        if p.width != self._shape_width:
+            self.space.remove(self.paddle_shape)
+            self.paddle_shape = pymunk.Poly.create_box(self.paddle_body, (p.width, PADDLE_HEIGHT))
+            self.paddle_shape.collision_type = 3
+            self._shape_width = p.width
+            self.space.add(self.paddle_shape)
+        self.paddle_body.position = (p.x, p.y)
+        self.space.reindex_shapes_for_body(self.paddle_body)
+
+    # --- the tick ----------------------------------------------------------------------
+    def step(self, commands: Sequence[Command], dt: float) -> None:
+        self.events = []
+        for name, value in commands:
+            self._command(name, value)
+        if self.phase != "play":
+            self.ticks += 1
+            return
+        if self.settings["autopilot"]:
+            self._autopilot()
+        self._move_paddle(dt)
+        for ball in list(self.balls):
+            if ball.stuck is not None:
+                self._hold_ball(ball)
+            else:
+                self._move_ball(ball, dt)
+                ball.angle = (ball.angle + ball.spin * dt) % (2 * math.pi)
+        self._ball_pairs()
+        self._capsules(dt)
+        self.balls = [b for b in self.balls if b.y > -BALL_RADIUS]
+        if not self.balls:
+            self.lives -= 1
+            self.events.append("lost")
+            if self.lives <= 0:
+                self.phase = "over"
+                self.banner, self.banner_tick = "Game over", self.ticks
+            else:
+                self._serve()
+                self.banner, self.banner_tick = f"{self.lives} balls left", self.ticks
+        if self.wide_ticks > 0:
+            self.wide_ticks -= 1
+            if self.wide_ticks == 0:
+                self.paddle.width = PADDLE_WIDTH
+        if not any(b.hp > 0 for b in self.bricks):
+            self.score += 500
+            self.events.append("cleared")
+            if self.level_index + 1 < len(self.levels):
+                self.level_index += 1
+                self._start_level()
+            else:
+                self.phase = "won"
+                self.banner, self.banner_tick = "All levels cleared!", self.ticks
+        self.contacts = [c for c in self.contacts if self.ticks - c.tick < 45]
+        self.ticks += 1
+
+    def _command(self, name: str, value: object) -> None:
+        p = self.paddle
+        if name.startswith("move_"):
+            if value:
+                p.holds.add(name)
+                p.target = None
+            else:
+                p.holds.discard(name)
+        elif name == "target_x":
+            assert isinstance(value, float)
+            p.target = (value, p.target[1] if p.target else p.y)
+        elif name == "target_y":
+            assert isinstance(value, float)
+            p.target = (p.target[0] if p.target else p.x, value)
+        elif name == "launch":
+            for ball in self.balls:
+                if ball.stuck is not None:
+                    self._release(ball)
+        elif name == "overlay":
+            self.overlay = not self.overlay
+
+    def _autopilot(self) -> None:
+        """Demo play: follow the lowest falling ball, sweeping sideways to put english on it."""
+        falling = [b for b in self.balls if b.stuck is None and b.vy < 0]
+        if falling:
+            ball = min(falling, key=lambda b: b.y)
+            sweep = 0.8 * math.sin(self.ticks / 9.0)
+            self.paddle.target = (ball.x + sweep, PADDLE_BAND[0] + 0.2)
+        for ball in self.balls:
+            if ball.stuck is not None and ball.stuck_ticks > 30:
+                self._release(ball)
+
+    def _move_paddle(self, dt: float) -> None:
+        p = self.paddle
+        if p.holds:
+            dx = ("move_right" in p.holds) - ("move_left" in p.holds)
+            dy = ("move_up" in p.holds) - ("move_down" in p.holds)
+            norm = math.hypot(dx, dy) or 1.0
+            vx, vy = PADDLE_MAX_SPEED * dx / norm, PADDLE_MAX_SPEED * dy / norm
+        elif p.target is not None:
+            vx, vy = (p.target[0] - p.x) / dt, (p.target[1] - p.y) / dt
+            speed = math.hypot(vx, vy)
+            if speed > PADDLE_MAX_SPEED:
+                vx, vy = vx * PADDLE_MAX_SPEED / speed, vy * PADDLE_MAX_SPEED / speed
+        else:
+            vx = vy = 0.0
+        half = p.width / 2
+        x = min(max(p.x + vx * dt, half), WIDTH - half)
+        y = min(max(p.y + vy * dt, PADDLE_BAND[0]), PADDLE_BAND[1])
+        p.vx, p.vy = (x - p.x) / dt, (y - p.y) / dt
+        p.x, p.y = x, y
+        self._sync_paddle()
+        # a paddle that moved into a ball pushes it out and hits it
+        for ball in self.balls:
+            if ball.stuck is None:
+                self._paddle_overlap(ball)
+
+    def _hold_ball(self, ball: Ball) -> None:
+        assert ball.stuck is not None
+        ball.x = self.paddle.x + ball.stuck
+        ball.y = self.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS + 1e-3
+        ball.vx, ball.vy = self.paddle.vx, self.paddle.vy
+        ball.stuck_ticks += 1
+        if self.sticky and ball.stuck_ticks > STICK_TICKS:
+            self._release(ball)
+
+    def _release(self, ball: Ball) -> None:
+        offset = (ball.stuck or 0.0) / (self.paddle.width / 2)
+        # off-centre balls leave at an angle; a centred serve leaves 10-30 deg off vertical
+        jitter = float(self.rng.uniform(10.0, 30.0)) * (1 if self.rng.random() < 0.5 else -1)
+        angle = math.radians(90.0 - 50.0 * offset + (jitter if offset == 0.0 else 0.0))
+        speed = max(self.speed_floor, self.serve_speed)
+        ball.vx = speed * math.cos(angle) + 0.3 * self.paddle.vx
+        ball.vy = speed * math.sin(angle)
+        ball.stuck = None
+        ball.stuck_ticks = 0
+        self.events.append("launch")
+
+    # --- collisions --------------------------------------------------------------------
+    def _move_ball(self, ball: Ball, dt: float) -> None:
+        remaining = dt
+        for _ in range(6):
+            end = (ball.x + ball.vx * remaining, ball.y + ball.vy * remaining)
+            hit = self.space.segment_query_first((ball.x, ball.y), end, BALL_RADIUS, BALL_FILTER)
+            if hit is None or (hit.alpha == 0.0
+                               and ball.vx * hit.normal.x + ball.vy * hit.normal.y >= 0.0):
+                ball.x, ball.y = end
+                return
+            ball.x += (end[0] - ball.x) * hit.alpha
+            ball.y += (end[1] - ball.y) * hit.alpha
+            nx, ny = hit.normal.x, hit.normal.y  # out of the surface, toward the ball
+            self._resolve(ball, hit.shape, (-nx, -ny))
+            ball.x += nx * 1e-4
+            ball.y += ny * 1e-4
+            remaining *= 1.0 - hit.alpha
+            if ball.stuck is not None or remaining <= 0.0:
+                return
+
+    def _touching(self, space: pymunk.Space, x: float, y: float) -> list[pymunk.ShapeQueryInfo]:
+        """What a ball-sized circle at (x, y) overlaps in ``space`` (normals point away from it)."""
+        self._probe_body.position = (x, y)
+        self._probe.cache_bb()
+        return [i for i in space.shape_query(self._probe) if i.contact_point_set.points]
+
+    def _paddle_overlap(self, ball: Ball) -> None:
+        info = next((i for i in self._touching(self.space, ball.x, ball.y)
+                     if i.shape is self.paddle_shape), None)
+        if info is None:
+            return
+        contacts = info.contact_point_set
+        depth = -min(p.distance for p in contacts.points)
+        n = contacts.normal  # from the ball toward the paddle
+        ball.x -= n.x * (depth + 1e-4)
+        ball.y -= n.y * (depth + 1e-4)
+        self._resolve(ball, self.paddle_shape, (n.x, n.y))
+        self._depenetrate(ball)
+
+    def _depenetrate(self, ball: Ball) -> None:
+        """Push a ball that a correction moved into a wall or brick back out of it.
+
+        A ball squeezed between the paddle and a wall is lifted over the paddle.
+        """
+        for _ in range(4):
+            infos = self._touching(self.space, ball.x, ball.y)
+            if not infos:
+                return
+            if len(infos) > 1 and any(i.shape is self.paddle_shape for i in infos):
+                ball.y = self.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS + 1e-3
+                ball.x = min(max(ball.x, BALL_RADIUS + 1e-3), WIDTH - BALL_RADIUS - 1e-3)
+                continue
+            for info in infos:
+                depth = -min(p.distance for p in info.contact_point_set.points)
+                n = info.contact_point_set.normal
+                ball.x -= n.x * (depth + 1e-4)
+                ball.y -= n.y * (depth + 1e-4)
+
+    def _resolve(self, ball: Ball, shape: pymunk.Shape | None, normal: tuple[float, float]) -> None:
+        """The physics layer's impulse between ``ball`` and what it hit; then the game rules."""
+        if shape is self.paddle_shape:
+            kind = "paddle"
+            other = Body.make(PADDLE_MASS, (self.paddle.vx, self.paddle.vy))
+        else:
+            kind = "brick" if shape is not None and shape.collision_type == 2 else "wall"
+            other = Body.make(math.inf, (0.0, 0.0))
+        e, mu = SURFACES[kind]
+        me = Body.make(BALL_MASS, (ball.vx, ball.vy), ball.spin, BALL_RADIUS, SOLID_SPHERE)
+        result = contact_impulse(me, other, normal, e, mu)
+        if result.normal_impulse == 0.0:
+            return
+        ball.vx, ball.vy = (float(v) for v in result.body1.velocity)
+        ball.spin = float(result.body1.spin)
+        self.contacts.append(Contact(ball.x + normal[0] * BALL_RADIUS,
+                                     ball.y + normal[1] * BALL_RADIUS, normal[0], normal[1],
+                                     result.normal_impulse, self.ticks))
+        self.events.append(kind)
+        if kind == "paddle":
+            self._paddle_rules(ball)
+        elif kind == "brick":
+            self._hit_brick(shape)
+        self._cap_speed(ball)
+
+    def _paddle_rules(self, ball: Ball) -> None:
+        self.paddle_hits += 1
+        self.speed_floor = min(self.speed_floor * SPEED_UP, MAX_BALL_SPEED)
+        speed = max(ball.speed, self.speed_floor)
+        angle = math.atan2(ball.vy, ball.vx)
+        if ball.vy < MIN_UPWARD * speed:  # keep it from skimming flat along the paddle
+            angle = math.asin(MIN_UPWARD) if ball.vx >= 0 else math.pi - math.asin(MIN_UPWARD)
+        ball.vx, ball.vy = speed * math.cos(angle), speed * math.sin(angle)
+        if self.sticky:
+            self.sticky -= 1
+            ball.stuck = min(max(ball.x - self.paddle.x, -self.paddle.width / 2),
+                             self.paddle.width / 2)
+
+    def _cap_speed(self, ball: Ball) -> None:
+        """Game rules after any hit: at most MAX_BALL_SPEED, never flatter than MIN_VERTICAL."""
+        speed = ball.speed
+        if speed > MAX_BALL_SPEED:
+            ball.vx *= MAX_BALL_SPEED / speed
+            ball.vy *= MAX_BALL_SPEED / speed
+            speed = MAX_BALL_SPEED
+        if speed > 0.0 and abs(ball.vy) < MIN_VERTICAL * speed:
+            ball.vy = math.copysign(MIN_VERTICAL * speed, ball.vy if ball.vy else -1.0)
+            ball.vx = math.copysign(math.sqrt(speed * speed - ball.vy * ball.vy), ball.vx)
+
+    def _hit_brick(self, shape: pymunk.Shape | None) -> None:
+        brick = next(b for b in self.bricks if b.shape is shape)
+        brick.hp -= 1
+        self.score += 10
+        if brick.hp <= 0 and brick.shape is not None:
+            self.score += 50
+            self.space.remove(brick.shape)
+            brick.shape = None
+            self.events.append("broken")
+            if brick.power:
+                self.capsules.append(Capsule(brick.x, brick.y, brick.power))
+
+    def _ball_pairs(self) -> None:
+        free = [b for b in self.balls if b.stuck is None]
+        if len(free) < 2:
+            return
+        space = pymunk.Space()
+        owner: dict[pymunk.Shape, int] = {}
+        bodies = []  # kept alive: shapes refer to their bodies weakly
+        for i, ball in enumerate(free):
+            body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+            bodies.append(body)
+            body.position = (ball.x, ball.y)
+            circle = pymunk.Circle(body, BALL_RADIUS)
+            space.add(body, circle)
+            owner[circle] = i
+        for i, a in enumerate(free):
+            for info in self._touching(space, a.x, a.y):
+                j = owner[info.shape]
+                if j <= i:
+                    continue
+                b = free[j]
+                contacts = info.contact_point_set
+                n = (contacts.normal.x, contacts.normal.y)
+                e, mu = SURFACES["ball"]
+                result = contact_impulse(
+                    Body.make(BALL_MASS, (a.vx, a.vy), a.spin, BALL_RADIUS),
+                    Body.make(BALL_MASS, (b.vx, b.vy), b.spin, BALL_RADIUS), n, e, mu)
+                depth = -min(p.distance for p in contacts.points)
+                a.x -= n[0] * depth / 2
+                a.y -= n[1] * depth / 2
+                b.x += n[0] * depth / 2
+                b.y += n[1] * depth / 2
+                self._depenetrate(a)
+                self._depenetrate(b)
+                if result.normal_impulse > 0.0:
+                    a.vx, a.vy = (float(v) for v in result.body1.velocity)
+                    b.vx, b.vy = (float(v) for v in result.body2.velocity)
+                    a.spin, b.spin = float(result.body1.spin), float(result.body2.spin)
+                    self.events.append("ball")
+
+    def _capsules(self, dt: float) -> None:
+        p = self.paddle
+        kept = []
+        for c in self.capsules:
+            c.y -= CAPSULE_SPEED * dt
+            if abs(c.x - p.x) <= p.width / 2 + 0.3 and abs(c.y - p.y) <= PADDLE_HEIGHT / 2 + 0.2:
+                self._power_up(c.kind)
+            elif c.y > -0.5:
+                kept.append(c)
+        self.capsules = kept
+
+    def _power_up(self, kind: str) -> None:
+        self.events.append("power")
+        self.score += 25
+        if kind == "wide":
+            self.paddle.width = WIDE_PADDLE
+            self.wide_ticks = WIDE_TICKS
+        elif kind == "sticky":
+            self.sticky = STICKY_CATCHES
+        elif kind == "multi":
+            for ball in [b for b in self.balls if b.stuck is None][:4]:
+                for turn in (-0.4, 0.4):
+                    c, s = math.cos(turn), math.sin(turn)
+                    self.balls.append(Ball(ball.x, ball.y, c * ball.vx - s * ball.vy,
+                                           s * ball.vx + c * ball.vy, ball.spin))
+        self.banner, self.banner_tick = {"wide": "Wide paddle!", "sticky": "Sticky paddle!",
+                                         "multi": "Multi-ball!"}[kind], self.ticks
+
+    # --- outcome -----------------------------------------------------------------------
+    def summary(self) -> dict[str, object]:
+        return {
+            "level": self.level_index + 1,
+            "phase": self.phase,
+            "score": self.score,
+            "lives": self.lives,
+            "bricks_left": sum(1 for b in self.bricks if b.hp > 0),
+            "balls": len(self.balls),
+            "paddle_hits": self.paddle_hits,
+            "fastest_ball_mps": max((b.speed for b in self.balls), default=0.0),
+        }
+
+    def state_values(self) -> list[float]:
+        p = self.paddle
+        values = [float(self.ticks), float(self.level_index), float(self.score),
+                  float(self.lives), float(PHASES.index(self.phase)), p.x, p.y, p.vx, p.vy,
+                  p.width, float(self.sticky), float(self.wide_ticks), self.speed_floor,
+                  float(sum(b.hp for b in self.bricks if b.hp > 0))]
+        for b in self.balls:
+            values += [b.x, b.y, b.vx, b.vy, b.spin, -1.0 if b.stuck is None else b.stuck]
+        for c in self.capsules:
+            values += [c.x, c.y]
+        return values

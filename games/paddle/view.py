@@ -1,0 +1,131 @@
+"""Paddle, drawn: the arena, bricks by hit points, the paddle and its speed, spinning
+balls, falling power-ups, the HUD, and an overlay of contact normals and impulses."""
+
+from __future__ import annotations
+
+import math
+
+import pygame
+
+from games.engine import widgets as w
+from games.engine.camera import Camera
+from games.engine.commands import Command
+from games.engine.game import View
+
+from .model import (
+    BALL_RADIUS,
+    BRICK_H,
+    BRICK_W,
+    HEIGHT,
+    PADDLE_HEIGHT,
+    PADDLE_MAX_SPEED,
+    WIDTH,
+    PaddleGame,
+)
+
+BACKGROUND = (16, 20, 34)
+WALL = (120, 130, 160)
+BRICK_COLORS = {1: (90, 170, 230), 2: (240, 180, 70), 3: (230, 90, 90)}
+POWER_COLORS = {"multi": (120, 230, 120), "wide": (230, 230, 120), "sticky": (220, 120, 230)}
+BANNER_TICKS = 120
+
+
+class PaddleView(View):
+    game: PaddleGame
+
+    def __init__(self, game: PaddleGame) -> None:
+        super().__init__(game)
+        self.camera: Camera | None = None
+
+    def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        g = self.game
+        surface.fill(BACKGROUND)
+        width, height = surface.get_size()
+        hud_h = 36
+        arena = pygame.Rect(0, hud_h, width, height - hud_h)
+        cam = Camera.fit(arena, 0.0, -0.3, WIDTH, HEIGHT, margin=0.02)
+        self.camera = cam
+        # walls
+        corners = cam.points([(0.0, -0.3), (0.0, HEIGHT), (WIDTH, HEIGHT), (WIDTH, -0.3)])
+        pygame.draw.lines(surface, WALL, False, corners, 4)
+        px_per_m = cam.scale
+        for brick in g.bricks:
+            if brick.hp <= 0:
+                continue
+            x, y = cam.to_screen(brick.x - BRICK_W / 2, brick.y + BRICK_H / 2)
+            rect = pygame.Rect(round(x), round(y), round(BRICK_W * px_per_m),
+                               round(BRICK_H * px_per_m))
+            pygame.draw.rect(surface, BRICK_COLORS.get(brick.hp, (200, 200, 200)), rect,
+                             border_radius=3)
+            if brick.power:
+                pygame.draw.rect(surface, POWER_COLORS[brick.power], rect, 2, border_radius=3)
+        for capsule in g.capsules:
+            cx, cy = cam.to_screen(capsule.x, capsule.y)
+            rect = pygame.Rect(0, 0, round(0.6 * px_per_m), round(0.3 * px_per_m))
+            rect.center = (round(cx), round(cy))
+            pygame.draw.rect(surface, POWER_COLORS[capsule.kind], rect, border_radius=6)
+            w.text(surface, capsule.kind[0].upper(), rect.center, 14, w.BLACK, "center", True)
+        # paddle, coloured by how much of its speed limit it is using
+        p = g.paddle
+        x, y = cam.to_screen(p.x - p.width / 2, p.y + PADDLE_HEIGHT / 2)
+        fraction = min(math.hypot(p.vx, p.vy) / PADDLE_MAX_SPEED, 1.0)
+        color = (round(150 + 100 * fraction), round(200 - 80 * fraction), 220)
+        pygame.draw.rect(surface, color, (x, y, p.width * px_per_m, PADDLE_HEIGHT * px_per_m),
+                         border_radius=5)
+        if g.sticky:
+            pygame.draw.rect(surface, POWER_COLORS["sticky"],
+                             (x, y, p.width * px_per_m, PADDLE_HEIGHT * px_per_m), 2,
+                             border_radius=5)
+        for ball in g.balls:
+            bx, by = cam.to_screen(ball.x, ball.y)
+            r = max(BALL_RADIUS * px_per_m, 3)
+            pygame.draw.circle(surface, (245, 245, 245), (bx, by), r)
+            # a marker line that turns with the ball's spin
+            pygame.draw.line(surface, (220, 60, 60), (bx, by),
+                             (bx + r * math.cos(ball.angle), by - r * math.sin(ball.angle)), 2)
+        if g.overlay:
+            for c in g.contacts:
+                fade = 1.0 - (g.ticks - c.tick) / 45
+                sx, sy = cam.to_screen(c.x, c.y)
+                n = 1.2 * px_per_m
+                w.arrow(surface, (sx, sy), (sx - c.nx * n, sy + c.ny * n),
+                        (round(120 * fade), round(220 * fade), 255), 2, 6)
+                k = 2.0 * px_per_m * c.impulse
+                w.arrow(surface, (sx, sy), (sx - c.nx * k, sy + c.ny * k),
+                        (255, round(180 * fade), 60), 3, 8)
+        self._hud(surface, hud_h)
+        if g.phase in ("over", "won"):
+            w.banner(surface, g.banner + "   R: play again", 1.0)
+        elif g.ticks - g.banner_tick < BANNER_TICKS:
+            w.banner(surface, g.banner, 1.0 - (g.ticks - g.banner_tick) / BANNER_TICKS)
+
+    def _hud(self, surface: pygame.Surface, hud_h: int) -> None:
+        g = self.game
+        free = [b for b in g.balls if b.stuck is None]
+        ball = max(free, key=lambda b: b.speed) if free else None
+        p = g.paddle
+        parts = [f"level {g.level_index + 1}/{len(g.levels)}", f"score {g.score}",
+                 f"balls left {g.lives}",
+                 f"ball {ball.speed:.1f} m/s, spin {ball.spin:+.0f} rad/s" if ball else "ball held",
+                 f"paddle {math.hypot(p.vx, p.vy):.1f}/{PADDLE_MAX_SPEED:.0f} m/s"]
+        if g.sticky:
+            parts.append(f"sticky x{g.sticky}")
+        if g.wide_ticks:
+            parts.append(f"wide {g.wide_ticks / 60:.0f} s")
+        w.text(surface, "   ".join(parts), (10, hud_h // 2), 18, anchor="midleft")
+        hint = "V: contact overlay   H: help" + ("   Space: launch" if len(free) < len(g.balls)
+                                                  else "")
+        w.text(surface, hint, (surface.get_width() - 10, hud_h // 2), 15, anchor="midright")
+
+    def mouse_commands(self, event: pygame.event.Event,
+                       surface: pygame.Surface) -> list[Command]:
+        cam = self.camera
+        if cam is None:
+            return []
+        if event.type == pygame.MOUSEMOTION:
+            x, y = cam.to_world(*event.pos)
+            return [("target_x", round(min(max(x, 0.0), WIDTH), 4)),
+                    ("target_y", round(min(max(y, 0.0), HEIGHT), 4))]
+        if event.type == pygame.MOUSEBUTTONDOWN and event.button == 1:
+            return [("launch", None)]
+        return []
