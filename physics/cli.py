@@ -20,7 +20,7 @@ from typing import NoReturn
 
 from . import atmosphere as atm
 from . import golf
-from .projectile import Drag, Projectile, Spin, fly, state
+from .projectile import Drag, Flight, Projectile, Spin, fly, state
 
 BOOK_DT = 0.07
 """The book's GolfGame tick, s."""
@@ -82,6 +82,35 @@ def _emit(args: argparse.Namespace, record: dict[str, object], table: list[tuple
 MODELS = ("gravity", "drag", "wind", "spin")
 
 
+def _how(book: bool) -> str:
+    return ("book loop: landing = first tick with z <= 0, apex = highest sample" if book
+            else "landing and apex interpolated")
+
+
+def _flight_table(flight: Flight) -> list[tuple[str, str]]:
+    """The table columns every flight prints (units in the headers)."""
+    return [
+        ("ticks", str(flight.ticks)),
+        ("flight time (s)", f"{flight.flight_time_s:.4f}"),
+        ("carry (m)", f"{flight.carry_m:.4f}"),
+        ("lateral (m)", f"{flight.lateral_m:.4f}"),
+        ("apex (m)", f"{flight.apex_m:.4f}"),
+        ("landing speed (m/s)", f"{flight.landing_speed_mps:.4f}"),
+    ]
+
+
+def _flight_record(flight: Flight) -> dict[str, object]:
+    """The JSON keys every flight reports."""
+    return {
+        "ticks": flight.ticks,
+        "flight_time_s": flight.flight_time_s,
+        "carry_m": flight.carry_m,
+        "lateral_m": flight.lateral_m,
+        "apex_m": flight.apex_m,
+        "landing_speed_mps": flight.landing_speed_mps,
+    }
+
+
 def _projectile(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if args.pos[2] < 0.0:
         parser.error(f"argument --pos: z must be >= 0 m (the ground is z = 0), got {args.pos[2]:g}")
@@ -102,24 +131,10 @@ def _projectile(args: argparse.Namespace, parser: argparse.ArgumentParser) -> in
         "model": args.model,
         "book": args.book,
         "dt_s": dt,
-        "ticks": flight.ticks,
-        "flight_time_s": flight.flight_time_s,
-        "carry_m": flight.carry_m,
-        "lateral_m": flight.lateral_m,
-        "apex_m": flight.apex_m,
-        "landing_speed_mps": flight.landing_speed_mps,
+        **_flight_record(flight),
     }
-    how = ("book loop: landing = first tick with z <= 0, apex = highest sample" if args.book
-           else "landing and apex interpolated")
-    title = f"projectile, {args.model} model, dt {dt:g} s ({how})"
-    _emit(args, record, [
-        ("ticks", str(flight.ticks)),
-        ("flight time (s)", f"{flight.flight_time_s:.4f}"),
-        ("carry (m)", f"{flight.carry_m:.4f}"),
-        ("lateral (m)", f"{flight.lateral_m:.4f}"),
-        ("apex (m)", f"{flight.apex_m:.4f}"),
-        ("landing speed (m/s)", f"{flight.landing_speed_mps:.4f}"),
-    ], title)
+    title = f"projectile, {args.model} model, dt {dt:g} s ({_how(args.book)})"
+    _emit(args, record, _flight_table(flight), title)
     return 0
 
 
@@ -154,12 +169,7 @@ def _golf(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         "spin_rpm": launch.spin_rpm,
         "launch_angle_deg": launch.launch_angle_deg,
         "ball_speed_mps": launch.ball_speed_mps,
-        "ticks": flight.ticks,
-        "flight_time_s": flight.flight_time_s,
-        "carry_m": flight.carry_m,
-        "lateral_m": flight.lateral_m,
-        "apex_m": flight.apex_m,
-        "landing_speed_mps": flight.landing_speed_mps,
+        **_flight_record(flight),
     }
     if not args.json:
         print(f"golf, {args.club.name} at {args.speed:g} m/s ({args.spin_model} spin): launch")
@@ -169,15 +179,7 @@ def _golf(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                   launch.spin_rpm, launch.launch_angle_deg)
         print("  ".join(widths))
         print("  ".join(f"{v:.4f}".rjust(len(h)) for h, v in zip(widths, values, strict=True)))
-    how = ("book loop: landing = first tick with z <= 0, apex = highest sample" if args.book
-           else "landing and apex interpolated")
-    _emit(args, record, [
-        ("ticks", str(flight.ticks)),
-        ("flight time (s)", f"{flight.flight_time_s:.4f}"),
-        ("carry (m)", f"{flight.carry_m:.4f}"),
-        ("lateral (m)", f"{flight.lateral_m:.4f}"),
-        ("apex (m)", f"{flight.apex_m:.4f}"),
-    ], f"flight, dt {dt:g} s ({how})")
+    _emit(args, record, _flight_table(flight), f"flight, dt {dt:g} s ({_how(args.book)})")
     return 0
 
 

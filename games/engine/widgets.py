@@ -10,6 +10,7 @@ import math
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from functools import cache
 
 import pygame
 
@@ -80,6 +81,17 @@ def table(surface: pygame.Surface, rows: Sequence[tuple[str, str]], center: tupl
         text(surface, line, (box.left + 12 + key_w + (24 if key else -key_w), y), size)
         y += line_h
     return box
+
+
+@cache
+def gradient(size: tuple[int, int], top: Color, bottom: Color) -> pygame.Surface:
+    """A surface of ``size`` shading from ``top`` to ``bottom`` (a sky), cached."""
+    surface = pygame.Surface(size)
+    for y in range(size[1]):
+        f = y / max(size[1] - 1, 1)
+        c = tuple(round(a + (b - a) * f) for a, b in zip(top, bottom, strict=True))
+        pygame.draw.line(surface, c, (0, y), (size[0], y))
+    return surface
 
 
 def arrow(surface: pygame.Surface, start: tuple[float, float], end: tuple[float, float],

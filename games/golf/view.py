@@ -33,19 +33,9 @@ class GolfView(View):
     def __init__(self, game: Golf) -> None:
         super().__init__(game)
         self.inset_camera: Camera | None = None
-        self._sky: pygame.Surface | None = None
         self._runs: tuple[int, list[tuple[float, float, str]]] | None = None
 
     # --- helpers -------------------------------------------------------------------------
-    def _sky_for(self, size: tuple[int, int]) -> pygame.Surface:
-        if self._sky is None or self._sky.get_size() != size:
-            self._sky = pygame.Surface(size)
-            for y in range(size[1]):
-                f = y / max(size[1] - 1, 1)
-                c = tuple(round(a + (b - a) * f) for a, b in zip(SKY_TOP, SKY_BOTTOM, strict=True))
-                pygame.draw.line(self._sky, c, (0, y), (size[0], y))
-        return self._sky
-
     def _ground_runs(self, hole: Hole) -> list[tuple[float, float, str]]:
         """Stretches of the centre line with one kind of ground, for the side view."""
         key = self.game.hole_index
@@ -90,7 +80,7 @@ class GolfView(View):
     def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
         g, hole = self.game, self.game.hole
         width, height = surface.get_size()
-        surface.blit(self._sky_for((width, height)), (0, 0))
+        surface.blit(w.gradient((width, height), SKY_TOP, SKY_BOTTOM), (0, 0))
         moving = g.phase in ("flight", "roll")
         if moving:  # follow the ball
             span = 170.0

@@ -199,8 +199,9 @@ class PaddleGame(Game):
         level = self.levels[self.level_index]
         self.space = pymunk.Space()
         s = self.space.static_body
-        for a, b in (((0, 0), (0, HEIGHT)), ((0, HEIGHT), (WIDTH, HEIGHT)),
-                     ((WIDTH, HEIGHT), (WIDTH, 0))):
+        # the side walls run on below the floor line, so a ball on its way out stays inside
+        for a, b in (((0, -1.0), (0, HEIGHT)), ((0, HEIGHT), (WIDTH, HEIGHT)),
+                     ((WIDTH, HEIGHT), (WIDTH, -1.0))):
             wall = pymunk.Segment(s, a, b, 0.0)
             wall.collision_type = 1
             self.space.add(wall)

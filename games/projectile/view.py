@@ -28,7 +28,6 @@ class ProjectileView(View):
     def __init__(self, game: ProjectileRange) -> None:
         super().__init__(game)
         self.side: Camera | None = None
-        self._sky: pygame.Surface | None = None
         self._dragging = False
         self.plot = w.LinePlot("ball speed", "m/s", capacity=200)
 
@@ -43,22 +42,11 @@ class ProjectileView(View):
                 top = max(top, z * 1.15)
         return right, top
 
-    def _sky_for(self, size: tuple[int, int]) -> pygame.Surface:
-        if self._sky is None or self._sky.get_size() != size:
-            sky = pygame.Surface(size)
-            h = max(size[1] - 1, 1)
-            for y in range(size[1]):
-                f = y / h
-                c = tuple(round(a + (b - a) * f) for a, b in zip(SKY_TOP, SKY_BOTTOM, strict=True))
-                pygame.draw.line(sky, c, (0, y), (size[0], y))
-            self._sky = sky
-        return self._sky
-
     # --- drawing -----------------------------------------------------------------
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
         width, height = surface.get_size()
-        surface.blit(self._sky_for((width, height)), (0, 0))
+        surface.blit(w.gradient((width, height), SKY_TOP, SKY_BOTTOM), (0, 0))
         ground_px = round(height * 0.82)
         right, top = self._extent()
         scene = pygame.Rect(0, 0, width, ground_px)

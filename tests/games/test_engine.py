@@ -147,12 +147,13 @@ def _post_key(key: int, up: bool = False) -> None:
     pygame.event.post(pygame.event.Event(kind, key=key, mod=0, unicode="", scancode=0))
 
 
-def test_window_survives_every_key_and_records_a_replay(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_window_survives_every_key_and_records_a_replay(name: str, tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     """Play in a (dummy) window: press every standard and game key, then check the recording."""
     monkeypatch.chdir(tmp_path)
     init_headless()
     pygame.display.init()
-    game_cls, view_cls = GAMES["projectile"]
+    game_cls, view_cls = GAMES[name]
     keys = ["h", "h", "p", "o", "o", "p", "[", "]", "]", "f12", "r"]
     for spec in game_cls.commands:
         keys += list(spec.keys) + [k for k, _ in spec.key_values]
@@ -165,15 +166,18 @@ def test_window_survives_every_key_and_records_a_replay(tmp_path, monkeypatch) -
     pygame.event.post(pygame.event.Event(pygame.MOUSEMOTION, pos=(320, 280), rel=(20, -20),
                                          buttons=(1, 0, 0)))
     pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, button=1, pos=(320, 280)))
+    pygame.event.post(pygame.event.Event(pygame.MOUSEWHEEL, x=0, y=1, flipped=False))
+    pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONDOWN, button=1, pos=(700, 60)))
     record = tmp_path / "session.json"
     outcome = app.play((game_cls, view_cls), seed=4, record=str(record), size=(800, 600),
                        max_frames=30)
     assert outcome == "quit"
-    assert list((tmp_path / "screenshots").glob("projectile-*.png"))
+    assert list((tmp_path / "screenshots").glob(f"{name}-*.png"))
     replay = rp.load(record, lookup)
     assert replay.seed == 4 and replay.ticks >= 1
-    names = {name for _, name, _ in replay.commands}
-    assert {"fire", "restart", "aim_up", "model"} <= names
+    names = {command for _, command, _ in replay.commands}
+    keyed = {s.name for s in game_cls.commands if s.keys or s.key_values}
+    assert {"restart"} | keyed <= names
     result = rp.run(replay, lookup)
     assert replay.expect is not None
     assert rp.first_mismatch(replay.expect, result) is None
