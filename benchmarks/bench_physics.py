@@ -20,8 +20,15 @@ MODEL = Projectile(drag=Drag(), wind=(10.0, 0.0), spin=Spin())  # drag + wind + 
 V0 = (31.0, 0.0, 35.0)
 
 
-def steps_per_second(n: int, budget: float) -> float:
-    """Projectile-steps per second for a batch of n states (n = 1: one state, float path)."""
+def steps_per_second(n: int, budget: float, repeats: int = 3) -> float:
+    """Best of ``repeats`` runs: projectile-steps per second for n states (n = 1: float path).
+
+    The best run, not the mean: on a shared machine the other load only ever slows a run.
+    """
+    return max(_steps_per_second(n, budget / repeats) for _ in range(repeats))
+
+
+def _steps_per_second(n: int, budget: float) -> float:
     rng = np.random.default_rng(1)
     q = np.zeros((n, 6)) if n > 1 else np.zeros(6)
     vel = rng.uniform(10.0, 60.0, size=(n, 3))
