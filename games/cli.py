@@ -96,10 +96,17 @@ def replay_files(files: Sequence[str], *, render: bool = False,
             print(exc, file=sys.stderr, flush=True)
             status = 2
             continue
-        result = rp.run(replay, lookup, render=render, size=size, screenshots=dict(screenshots))
+        try:
+            result = rp.run(replay, lookup, render=render, size=size,
+                            screenshots=dict(screenshots))
+            if update:
+                replay.expect = rp.expect_from(result)
+                Path(path).write_text(replay.dumps(), encoding="utf-8")
+        except (OSError, RuntimeError) as exc:  # pygame.error is a RuntimeError
+            print(f"{path}: cannot write: {exc}", file=sys.stderr, flush=True)
+            status = 2
+            continue
         if update:
-            replay.expect = rp.expect_from(result)
-            Path(path).write_text(replay.dumps(), encoding="utf-8")
             verdict = "updated"
         elif replay.expect is None:
             verdict = "MISMATCH (no expect block)" if check else "ok (no expect)"

@@ -131,7 +131,7 @@ def parse(text: str, lookup: GameLookup, source: str = "replay") -> Replay:
     if not isinstance(settings, dict):
         raise fail(f"settings must be an object, got {settings!r}")
     try:
-        game_cls.check_settings(settings)
+        game_cls(settings)  # the game's own checks too (a known course, a model in range...)
     except ValueError as exc:
         raise fail(f"settings: {exc}") from None
     ticks = data["ticks"]

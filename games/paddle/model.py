@@ -129,6 +129,9 @@ class Level:
 def load_levels(name: str = "paddle") -> tuple[Level, ...]:
     """Read ``assets/levels/NAME.json``; ValueError naming what is wrong."""
     path = asset_dir() / "levels" / f"{name}.json"
+    if not path.exists():
+        known = ", ".join(sorted(p.stem for p in path.parent.glob("*.json")))
+        raise ValueError(f"no level set {name!r} (level sets: {known})")
     data = json.loads(path.read_text(encoding="utf-8"))
     levels = []
     for i, raw in enumerate(data.get("levels", [])):

@@ -105,6 +105,11 @@ BAD = {
     "bad settings": (_mutated(settings=[1]), "settings must be an object"),
     "unknown setting": (_mutated(settings={"warp": 1}), "unknown setting 'warp'"),
     "mistyped setting": (_mutated(settings={"model": "two"}), "setting 'model'"),
+    "setting out of range": (_mutated(settings={"model": 7}), "setting 'model' must be 1, 2"),
+    "unknown course": (_mutated(game="golf", commands=[], settings={"course": "nowhere"}),
+                       "no course 'nowhere'"),
+    "unknown level set": (_mutated(game="paddle", commands=[], settings={"levels": "x"}),
+                          "no level set 'x'"),
     "bad ticks": (_mutated(ticks=-5), "ticks must be"),
     "commands not list": (_mutated(commands={}), "commands must be a list"),
     "short entry": (_mutated(commands=[[0, "fire"]]), "commands[0]: must be [tick, name, value]"),
@@ -203,3 +208,13 @@ def _run_text(text: str) -> int:
         return replay_files([f.name])
     finally:
         Path(f.name).unlink()
+
+
+def test_unwritable_screenshot_is_one_line_and_exit_2(tmp_path: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    status = replay_files([str(GOLDEN[0])], screenshots=[(1, str(blocker / "shot.png"))])
+    assert status == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "cannot write" in err[0]
