@@ -28,7 +28,7 @@ STANDARD_KEYS = (
     ("F12", "screenshot into screenshots/"),
     ("Esc", "back to the launcher (or quit)"),
 )
-FPS_CAP = 120
+FPS_CAP = 60
 GameClasses = tuple[type[Game], type[View]]
 
 
