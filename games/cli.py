@@ -136,6 +136,12 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     from .engine import app
 
+    if args.command == "play" and args.record:
+        folder = Path(args.record).resolve().parent
+        if not folder.is_dir():
+            print(f"python -m games play: error: argument --record: no folder {folder}",
+                  file=sys.stderr)
+            return 2
     try:
         if args.command == "play":
             app.play(GAMES[args.game], seed=args.seed, record=args.record, size=args.size)

@@ -6,6 +6,7 @@ took) and pygame events; it hands the game commands, tick by tick.
 
 from __future__ import annotations
 
+import sys
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -137,8 +138,12 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
 
     def push(command: Command) -> None:
         spec = RESTART if command[0] == RESTART.name else game_cls.spec(command[0])
-        if spec is not None:
+        if spec is None:
+            return
+        try:
             session.push((command[0], spec.check(command[1])))
+        except ValueError as exc:  # a view sent a value out of range: drop it, keep playing
+            print(f"ignored: {exc}", file=sys.stderr, flush=True)
 
     clock.tick()
     while not outcome:
