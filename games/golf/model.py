@@ -62,6 +62,17 @@ PHASES = ("aim", "power", "accuracy", "flight", "roll", "holed", "done")
 _CARRY_CACHE: dict[tuple[str, str, tuple[float, float], float], float] = {}
 
 
+def spin_axis(aim_deg: float, tilt_deg: float = 0.0) -> tuple[float, float, float]:
+    """The book's spin vector r for a shot aimed ``aim_deg`` from +x, tilted ``tilt_deg``.
+
+    Backspin is r = (0, 1, 0) for a shot along +x; for any aim it is that
+    vector turned with the shot, so the lift stays in the vertical plane of
+    the flight. A positive tilt leans r's top toward +z: the ball curves right.
+    """
+    a, t = math.radians(aim_deg), math.radians(tilt_deg)
+    return (-math.sin(a) * math.cos(t), math.cos(a) * math.cos(t), math.sin(t))
+
+
 class Golf(Game):
     name = "golf"
     title = "Golf"
@@ -141,7 +152,7 @@ class Golf(Game):
         if key not in _CARRY_CACHE:
             speed = TOP_SPEED[club] * LIE_FACTOR.get(self.lie, 1.0)
             launch = golf.impact(golf.club(club), speed)
-            ball = golf.golf_ball(launch.omega_radps, wind=self.wind)
+            ball = golf.golf_ball(launch.omega_radps, spin_axis=spin_axis(key[3]), wind=self.wind)
             flight = fly(ball, golf.launch_state(launch, key[3]), 0.02)
             _CARRY_CACHE[key] = math.hypot(flight.landing[X], flight.landing[Y])
         return _CARRY_CACHE[key]
@@ -243,8 +254,8 @@ class Golf(Game):
         self._begin_shot()
         speed = max(self.power, 0.05) * TOP_SPEED[self.club] * LIE_FACTOR.get(self.lie, 1.0)
         launch = golf.impact(golf.club(self.club), speed)
-        tilt = math.radians(max(-30.0, min(30.0, self.accuracy * TILT_PER_ACCURACY)))
-        self.spin_axis = (0.0, math.cos(tilt), math.sin(tilt))
+        tilt = max(-30.0, min(30.0, self.accuracy * TILT_PER_ACCURACY))
+        self.spin_axis = spin_axis(self.aim_deg, tilt)
         self.omega = launch.omega_radps
         x, y, z = self.ball.tolist()
         self.q = golf.launch_state(launch, self.aim_deg, (x, y, z + golf.BALL_RADIUS + 1e-3))

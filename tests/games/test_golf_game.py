@@ -181,3 +181,18 @@ def test_round_ends_with_a_scorecard_summary() -> None:
     summary = game.summary()
     assert summary["finished"] is True and summary["phase"] == "done"
     assert summary["total"] == sum(game.scores)
+
+
+@pytest.mark.parametrize("aim", [-12.0, 0.0, 17.0])
+def test_a_pure_shot_flies_straight_along_its_aim(aim: float) -> None:
+    """Backspin turns with the aim: a centred swing does not curve, whatever the direction."""
+    game = Golf()
+    session = Session(game, 0)
+    session.tick([("aim", aim)])
+    game.wind = (0.0, 0.0)
+    _swing(session, 16)
+    while game.phase == "flight" and game.first_bounce is None:
+        session.tick([])
+    assert game.first_bounce is not None
+    x, y = game.first_bounce
+    assert math.degrees(math.atan2(y, x)) == pytest.approx(aim, abs=1e-6)
