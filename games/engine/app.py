@@ -137,7 +137,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
     frames = 0
 
     def push(command: Command) -> None:
-        spec = RESTART if command[0] == RESTART.name else game_cls.spec(command[0])
+        spec = game_cls.spec(command[0])
         if spec is None:
             return
         try:

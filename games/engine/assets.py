@@ -60,7 +60,6 @@ SOUNDS = {
     "land": dict(freq=90.0, seconds=0.25, volume=0.6, noise=0.8),
     "hit": dict(freq=660.0, seconds=0.35, volume=0.4, sweep=600.0),
     "bounce": dict(freq=440.0, seconds=0.08, volume=0.4, noise=0.2),
-    "click": dict(freq=1200.0, seconds=0.03, volume=0.2),
     "swing": dict(freq=300.0, seconds=0.12, volume=0.4, noise=0.7, sweep=-800.0),
     "holed": dict(freq=520.0, seconds=0.5, volume=0.4, sweep=300.0),
     "water": dict(freq=120.0, seconds=0.4, volume=0.5, noise=0.9),

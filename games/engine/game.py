@@ -23,7 +23,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, ClassVar
 
-from .commands import Command, CommandSpec
+from .commands import RESTART, Command, CommandSpec
 
 if TYPE_CHECKING:
     import pygame
@@ -67,7 +67,9 @@ class Game(ABC):
 
     @classmethod
     def spec(cls, name: str) -> CommandSpec | None:
-        """The spec of command ``name``, or None."""
+        """The spec of command ``name`` (the game's, or the engine's ``restart``), or None."""
+        if name == RESTART.name:
+            return RESTART
         return next((c for c in cls.commands if c.name == name), None)
 
     @abstractmethod

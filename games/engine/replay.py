@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .commands import RESTART, CommandSpec, CommandValue
+from .commands import CommandValue
 from .game import Game, View
 from .loop import Session
 
@@ -153,8 +153,7 @@ def parse(text: str, lookup: GameLookup, source: str = "replay") -> Replay:
             raise fail(f"{where}: tick {tick} comes after tick {last}; ticks must not decrease")
         if tick >= ticks:
             raise fail(f"{where}: tick {tick} is beyond the replay's {ticks} ticks")
-        spec: CommandSpec | None = RESTART if cname == RESTART.name else (
-            game_cls.spec(cname) if isinstance(cname, str) else None)
+        spec = game_cls.spec(cname) if isinstance(cname, str) else None
         if spec is None:
             raise fail(f"{where}: unknown command {cname!r} for game {name}")
         try:

@@ -28,7 +28,6 @@ def swing_commands(power_ticks: int, putt: bool) -> list[list[tuple[str, object]
 class Bot:
     def __init__(self, session: Session) -> None:
         self.session = session
-        self.log: list[tuple[int, str, object]] = []
 
     @property
     def game(self) -> Golf:
