@@ -44,8 +44,18 @@ class Game(ABC):
     def __init__(self, settings: Mapping[str, object] | None = None) -> None:
         self.settings: dict[str, Setting] = self.check_settings(settings or {})
         self.seed = 0
+        self.ticks = 0
+        """Ticks since reset; each game's step counts them."""
         self.events: list[str] = []
         """What happened during the last step ("fire", "land"...), for sounds and banners."""
+        self.message = ""
+        """The latest thing to tell the player, and the tick it was said on (for a banner)."""
+        self.message_tick = 0
+
+    def say(self, message: str) -> None:
+        """Tell the player ``message`` now (the view shows it as a fading banner)."""
+        self.message = message
+        self.message_tick = self.ticks
 
     @classmethod
     def check_settings(cls, settings: Mapping[str, object]) -> dict[str, Setting]:

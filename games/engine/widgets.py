@@ -143,6 +143,13 @@ def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int =
                                            surface.get_height() // 3)))
 
 
+def fading_banner(surface: pygame.Surface, message: str, age_ticks: int, duration_ticks: int,
+                  size: int = 40) -> None:
+    """:func:`banner` for a message said ``age_ticks`` ago, gone after ``duration_ticks``."""
+    if 0 <= age_ticks < duration_ticks:
+        banner(surface, message, 1.0 - age_ticks / duration_ticks, size)
+
+
 @dataclass
 class GhostTrails:
     """The current trail plus the last ``keep`` finished ones, drawn fading with age."""

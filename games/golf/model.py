@@ -120,7 +120,7 @@ class Golf(Game):
             self.space.add(pymunk.Segment(self.space.static_body, (x0, z0), (x1, z1), 0.0))
         self.wind = hole.wind
         self._place(0.0, 0.0)
-        self._say(f"{hole.name}: par {hole.par}, {hole.length_m:.0f} m")
+        self.say(f"{hole.name}: par {hole.par}, {hole.length_m:.0f} m")
 
     def _place(self, x: float, y: float) -> None:
         """Put the ball at rest at (x, y) and get ready to aim."""
@@ -381,11 +381,11 @@ class Golf(Game):
         self._shot_done(x, y)
         self.events.append("stopped")
         if self.strokes >= MAX_STROKES:
-            self._say(f"picked up after {self.strokes} strokes")
+            self.say(f"picked up after {self.strokes} strokes")
             self._end_hole()
             return
         self._place(x, y)
-        self._say(f"{self.distance_to_pin:.1f} m to the pin, lie: {self.lie}")
+        self.say(f"{self.distance_to_pin:.1f} m to the pin, lie: {self.lie}")
 
     def _penalty(self, kind: str) -> None:
         x, y = (float(self.q[X]), float(self.q[Y])) if self.phase == "flight" else (
@@ -401,7 +401,7 @@ class Golf(Game):
                         None)
             if band is not None:
                 drop = (band[0] - 5.0, 0.0)
-        self._say(("Water!" if kind == "water" else "Out of bounds!") + " Penalty stroke, drop.")
+        self.say(("Water!" if kind == "water" else "Out of bounds!") + " Penalty stroke, drop.")
         if self.strokes >= MAX_STROKES:
             self._end_hole()
             return
@@ -415,16 +415,12 @@ class Golf(Game):
         diff = self.strokes - self.hole.par
         names = {-3: "Albatross!", -2: "Eagle!", -1: "Birdie!", 0: "Par", 1: "Bogey",
                  2: "Double bogey"}
-        self._say(f"In the cup in {self.strokes}: {names.get(diff, f'{diff:+d}')}")
+        self.say(f"In the cup in {self.strokes}: {names.get(diff, f'{diff:+d}')}")
         self._end_hole()
 
     def _end_hole(self) -> None:
         self.scores.append(self.strokes)
         self.phase = "holed"
-
-    def _say(self, message: str) -> None:
-        self.message = message
-        self.message_tick = self.ticks
 
     # --- for the view ------------------------------------------------------------------
     def ball_position(self, alpha: float = 1.0) -> tuple[float, float, float]:

@@ -74,8 +74,8 @@ class GolfView(View):
         self._meter(surface)
         if g.phase in ("holed", "done"):
             self._scorecard(surface)
-        elif g.ticks - g.message_tick < BANNER_TICKS and g.message:
-            w.banner(surface, g.message, 1.0 - (g.ticks - g.message_tick) / BANNER_TICKS, 30)
+        elif g.message:
+            w.fading_banner(surface, g.message, g.ticks - g.message_tick, BANNER_TICKS, 30)
 
     def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
         g, hole = self.game, self.game.hole

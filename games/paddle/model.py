@@ -241,8 +241,7 @@ class PaddleGame(Game):
         self.serve_speed = level.serve_mps
         self.speed_floor = level.serve_mps
         self._serve()
-        self.banner_tick = self.ticks
-        self.banner = f"Level {self.level_index + 1}: {level.name}"
+        self.say(f"Level {self.level_index + 1}: {level.name}")
 
     def _serve(self) -> None:
         self.balls.append(Ball(self.paddle.x, self.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS,
@@ -285,10 +284,10 @@ class PaddleGame(Game):
             self.events.append("lost")
             if self.lives <= 0:
                 self.phase = "over"
-                self.banner, self.banner_tick = "Game over", self.ticks
+                self.say("Game over")
             else:
                 self._serve()
-                self.banner, self.banner_tick = f"{self.lives} balls left", self.ticks
+                self.say(f"{self.lives} balls left")
         if self.wide_ticks > 0:
             self.wide_ticks -= 1
             if self.wide_ticks == 0:
@@ -301,7 +300,7 @@ class PaddleGame(Game):
                 self._start_level()
             else:
                 self.phase = "won"
-                self.banner, self.banner_tick = "All levels cleared!", self.ticks
+                self.say("All levels cleared!")
         self.contacts = [c for c in self.contacts if self.ticks - c.tick < 45]
         self.ticks += 1
 
@@ -566,8 +565,7 @@ class PaddleGame(Game):
                     c, s = math.cos(turn), math.sin(turn)
                     self.balls.append(Ball(ball.x, ball.y, c * ball.vx - s * ball.vy,
                                            s * ball.vx + c * ball.vy, ball.spin))
-        self.banner, self.banner_tick = {"wide": "Wide paddle!", "sticky": "Sticky paddle!",
-                                         "multi": "Multi-ball!"}[kind], self.ticks
+        self.say({"wide": "Wide paddle!", "sticky": "Sticky paddle!", "multi": "Multi-ball!"}[kind])
 
     # --- outcome -----------------------------------------------------------------------
     def summary(self) -> dict[str, object]:

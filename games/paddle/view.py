@@ -95,9 +95,9 @@ class PaddleView(View):
                         (255, round(180 * fade), 60), 3, 8)
         self._hud(surface, hud_h)
         if g.phase in ("over", "won"):
-            w.banner(surface, g.banner + "   R: play again", 1.0)
-        elif g.ticks - g.banner_tick < BANNER_TICKS:
-            w.banner(surface, g.banner, 1.0 - (g.ticks - g.banner_tick) / BANNER_TICKS)
+            w.banner(surface, g.message + "   R: play again", 1.0)
+        else:
+            w.fading_banner(surface, g.message, g.ticks - g.message_tick, BANNER_TICKS)
 
     def _hud(self, surface: pygame.Surface, hud_h: int) -> None:
         g = self.game
@@ -106,7 +106,8 @@ class PaddleView(View):
         p = g.paddle
         parts = [f"level {g.level_index + 1}/{len(g.levels)}", f"score {g.score}",
                  f"balls left {g.lives}",
-                 f"ball {ball.speed:.1f} m/s, spin {ball.spin:+.0f} rad/s" if ball else "ball held",
+                 f"ball {ball.speed:.1f} m/s, spin {ball.spin:+.0f} rad/s" if ball
+                 else "ball held" if g.balls else "no ball in play",
                  f"paddle {math.hypot(p.vx, p.vy):.1f}/{PADDLE_MAX_SPEED:.0f} m/s"]
         if g.sticky:
             parts.append(f"sticky x{g.sticky}")

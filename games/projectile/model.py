@@ -112,7 +112,6 @@ class ProjectileRange(Game):
         self.shots = 0
         self.holes: list[int] = []
         self.last_shot: dict[str, object] | None = None
-        self.ticks_since_landing = -1
         self.trail: list[tuple[float, float, float]] = []
         self.speeds: list[float] = []
         """ground speed (m/s) at each tick of the current or last flight"""
@@ -123,6 +122,7 @@ class ProjectileRange(Game):
         self._apex = 0.0
         self._launch: dict[str, object] = {}
         self.events = []
+        self.say("")
         self._new_target()
 
     def _new_target(self) -> None:
@@ -169,8 +169,6 @@ class ProjectileRange(Game):
             setattr(self, attr, min(max(getattr(self, attr) + rate * dt, lo), hi))
         if self._ball is not None:
             self._fly(dt)
-        elif self.ticks_since_landing >= 0:
-            self.ticks_since_landing += 1
         self.ticks += 1
 
     def _apply(self, name: str, value: object) -> None:
@@ -199,7 +197,7 @@ class ProjectileRange(Game):
         self._apex = 0.0
         self.trail = [(0.0, 0.0, 0.0)]
         self.speeds = [self.speed_mps]
-        self.ticks_since_landing = -1
+        self.say("")  # the last shot's verdict goes when the next ball flies
         self.shots += 1
         self.total_shots += 1
         self._launch = {"model": self.level, "angle_deg": self.angle_deg,
@@ -240,10 +238,14 @@ class ProjectileRange(Game):
         self.trails.append(self.trail)
         del self.trails[:-KEEP_TRAILS]
         self._ball = self._prev_ball = None
-        self.ticks_since_landing = 0
         self.events.append("land")
+        if lost:
+            self.say("Lost in the sky")
+        elif not hit:
+            self.say(f"Missed by {miss:.1f} m")
         if hit:
             self.events.append("hit")
+            self.say(f"On target! {self.shots} shot{'s' if self.shots != 1 else ''}")
             self.holes.append(self.shots)
             self.shots = 0
             self.trails = []

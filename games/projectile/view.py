@@ -96,17 +96,8 @@ class ProjectileView(View):
             self.plot.draw(surface, pygame.Rect(inset.left, inset.bottom + 8, inset.width,
                                                 min(90, height // 8)))
         self._hud(surface, ground_px)
-        if g.ticks_since_landing >= 0 and g.ticks_since_landing < BANNER_TICKS and g.last_shot:
-            fade = 1.0 - g.ticks_since_landing / BANNER_TICKS
-            shot = g.last_shot
-            if shot["hit"]:
-                n = g.holes[-1] if g.holes else 1
-                message = f"On target! {n} shot{'s' if n != 1 else ''}"
-            elif shot["lost"]:
-                message = "Lost in the sky"
-            else:
-                message = f"Missed by {shot['miss_m']:.1f} m"
-            w.banner(surface, message, fade)
+        if g.message:
+            w.fading_banner(surface, g.message, g.ticks - g.message_tick, BANNER_TICKS)
 
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
                ball: tuple[float, float, float] | None) -> None:
