@@ -23,14 +23,14 @@ out of bounds beyond ``out_of_bounds_y`` or off either end of the profile.
 
 from __future__ import annotations
 
+import bisect
 import itertools
 import json
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 from typing import Any
-
-import numpy as np
 
 from games.engine.assets import asset_dir
 from physics.golf import GROUNDS
@@ -70,17 +70,31 @@ class Hole:
     def x_max(self) -> float:
         return self.profile[-1][0]
 
+    @cached_property
+    def _xs(self) -> tuple[float, ...]:
+        return tuple(x for x, _ in self.profile)
+
+    def _segment(self, x: float) -> int:
+        """Index j of the profile segment [x_j, x_j+1] that holds x (the ends clamp)."""
+        return min(max(bisect.bisect_right(self._xs, x) - 1, 0), len(self.profile) - 2)
+
     def height(self, x: float) -> float:
-        """Ground height (m) at x, from the profile."""
-        xs, zs = zip(*self.profile, strict=True)
-        return float(np.interp(x, xs, zs))
+        """Ground height (m) at x: the profile interpolated linearly, flat beyond its ends."""
+        if x <= self.profile[0][0]:
+            return self.profile[0][1]
+        if x >= self.profile[-1][0]:
+            return self.profile[-1][1]
+        j = self._segment(x)
+        (x0, z0), (x1, z1) = self.profile[j], self.profile[j + 1]
+        return (z1 - z0) / (x1 - x0) * (x - x0) + z0
 
     def gradient_x(self, x: float) -> float:
-        """dz/dx of the profile at x."""
-        for (x0, z0), (x1, z1) in zip(self.profile, self.profile[1:], strict=False):
-            if x0 <= x <= x1:
-                return (z1 - z0) / (x1 - x0)
-        return 0.0
+        """dz/dx of the profile at x (0 beyond its ends)."""
+        if not self.profile[0][0] <= x <= self.profile[-1][0]:
+            return 0.0
+        j = self._segment(x)
+        (x0, z0), (x1, z1) = self.profile[j], self.profile[j + 1]
+        return (z1 - z0) / (x1 - x0)
 
     def ground_at(self, x: float, y: float) -> str:
         for region in reversed(self.regions):
@@ -91,10 +105,13 @@ class Hole:
     def out_of_bounds(self, x: float, y: float) -> bool:
         return abs(y) > self.out_of_bounds_y or not self.x_min <= x <= self.x_max
 
-    def slope_at(self, x: float, y: float) -> tuple[float, float]:
-        """Gradient (dz/dx, dz/dy) a rolling ball feels: the profile, plus the green's tilt."""
+    def slope_at(self, x: float, y: float, ground: str | None = None) -> tuple[float, float]:
+        """Gradient (dz/dx, dz/dy) a rolling ball feels: the profile, plus the green's tilt.
+
+        ``ground`` is ``ground_at(x, y)`` when the caller already has it.
+        """
         gx, gy = self.gradient_x(x), 0.0
-        if self.ground_at(x, y) == "green":
+        if (ground or self.ground_at(x, y)) == "green":
             gx += self.green_slope[0]
             gy += self.green_slope[1]
         return gx, gy

@@ -255,8 +255,7 @@ class Golf(Game):
         speed = max(self.power, 0.05) * TOP_SPEED[self.club] * LIE_FACTOR.get(self.lie, 1.0)
         launch = golf.impact(golf.club(self.club), speed)
         tilt = max(-30.0, min(30.0, self.accuracy * TILT_PER_ACCURACY))
-        self.spin_axis = spin_axis(self.aim_deg, tilt)
-        self.omega = launch.omega_radps
+        self._set_spin(launch.omega_radps, spin_axis(self.aim_deg, tilt))
         x, y, z = self.ball.tolist()
         self.q = golf.launch_state(launch, self.aim_deg, (x, y, z + golf.BALL_RADIUS + 1e-3))
         self.prev_q = self.q.copy()
@@ -277,11 +276,13 @@ class Golf(Game):
         self.phase = "roll"
         self.last_shot = {"club": "Putter", "power": self.power, "ball_speed_mps": speed}
 
-    def _ball_model(self) -> Projectile:
-        return golf.golf_ball(self.omega, spin_axis=self.spin_axis, wind=self.wind)
+    def _set_spin(self, omega: float, axis: tuple[float, float, float]) -> None:
+        """The ball's spin, and the flight model that goes with it until the next bounce."""
+        self.omega, self.spin_axis = omega, axis
+        self.ball_model: Projectile = golf.golf_ball(omega, spin_axis=axis, wind=self.wind)
 
     def _fly(self, dt: float) -> None:
-        ball = self._ball_model()
+        ball = self.ball_model
         q0 = self.q
         q1 = ball.step(self.flight_t, q0, dt)
         self.flight_t += dt
@@ -338,7 +339,8 @@ class Golf(Game):
             self.roll_t = 0.0
             self.phase = "roll"
             return
-        self.spin_axis, self.omega = golf.book_axis(result.spin)
+        axis, omega = golf.book_axis(result.spin)
+        self._set_spin(omega, axis)
         z = self.hole.height(x) + golf.BALL_RADIUS + 1e-3
         self.q = np.array([v[0], x, v[1], y, v[2], z])
 
@@ -346,7 +348,7 @@ class Golf(Game):
         before = self.rolling
         ground_name = self.hole.ground_at(before.x, before.y)
         after = golf.roll_step(before, golf.GROUNDS[ground_name], h,
-                               self.hole.slope_at(before.x, before.y))
+                               self.hole.slope_at(before.x, before.y, ground_name))
         self.roll_t += h
         self.rolling = after
         self.trail.append((after.x, after.y, self.hole.height(after.x)))
