@@ -88,7 +88,7 @@ class ProjectileView(View):
             pygame.draw.circle(surface, (40, 40, 40), (bx, bz), 6, 1)
         inset = pygame.Rect(width - min(360, width // 3) - 12, 12, min(360, width // 3),
                             min(160, height // 4))
-        self._inset(surface, inset, ball)
+        self._inset(surface, inset, ball, right)
         if g.speeds:
             self.plot.values.clear()
             for v in g.speeds[-self.plot.capacity:]:
@@ -100,14 +100,13 @@ class ProjectileView(View):
             w.fading_banner(surface, g.message, g.ticks - g.message_tick, BANNER_TICKS)
 
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
-               ball: tuple[float, float, float] | None) -> None:
+               ball: tuple[float, float, float] | None, right: float) -> None:
         """Top view (x downrange to the right, +y up): where the shots curve and land."""
         g = self.game
         box = pygame.Surface(rect.size, pygame.SRCALPHA)
         box.fill((30, 70, 35, 215))
         surface.blit(box, rect)
         pygame.draw.rect(surface, w.WHITE, rect, 1)
-        right, _ = self._extent()
         cam = Camera.fit(rect, -10.0, -40.0, right, 40.0, margin=0.02)
         tx, ty = cam.to_screen(g.target_m, 0.0)
         pygame.draw.circle(surface, (90, 180, 90), (tx, ty), max(2, TARGET_RADIUS_M * cam.scale))
