@@ -79,5 +79,13 @@ class CommandSpec:
         return "/".join(k.upper() if len(k) == 1 else k for k in keys)
 
 
+def update_holds(holds: set[str], name: str, down: object) -> None:
+    """Track a hold command: ``name`` is held from a true value until a false one."""
+    if down:
+        holds.add(name)
+    else:
+        holds.discard(name)
+
+
 RESTART = CommandSpec("restart", "press", "restart the game with the same seed", ("r",))
 """The engine's own command, recorded like a game's: R resets the game to its seed."""

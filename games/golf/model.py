@@ -25,7 +25,7 @@ from typing import ClassVar
 import numpy as np
 import pymunk
 
-from games.engine.commands import Command, CommandSpec
+from games.engine.commands import Command, CommandSpec, update_holds
 from games.engine.game import Game, Setting
 from physics import golf
 from physics.projectile import VX, VY, VZ, Projectile, X, Y, Z, fly
@@ -208,10 +208,7 @@ class Golf(Game):
 
     def _command(self, name: str, value: object) -> None:
         if name in ("aim_left", "aim_right"):
-            if value:
-                self.holds.add(name)
-            else:
-                self.holds.discard(name)
+            update_holds(self.holds, name, value)
         elif name == "aim" and self.phase == "aim":
             assert isinstance(value, float)
             self.aim_deg = value

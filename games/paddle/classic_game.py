@@ -9,7 +9,7 @@ import pygame
 
 from games.engine import widgets as w
 from games.engine.camera import Camera
-from games.engine.commands import Command, CommandSpec
+from games.engine.commands import Command, CommandSpec, update_holds
 from games.engine.game import Game, Setting, View
 
 from .classic import DT, HEIGHT, PADDLE_FACE, PADDLE_HALF, PADDLE_RANGE, RADIUS, WIDTH
@@ -51,10 +51,8 @@ class ClassicPaddleGame(Game):
             if name == "paddle":
                 assert isinstance(value, float)
                 r.set_paddle(value)
-            elif value:
-                self.holds.add(name)
             else:
-                self.holds.discard(name)
+                update_holds(self.holds, name, value)
         move = ("paddle_up" in self.holds) - ("paddle_down" in self.holds)
         r.set_paddle(r.paddle_z + move * SLIDER_SPEED * dt)
         before = len(r.events)

@@ -32,7 +32,7 @@ import numpy as np
 import pymunk
 
 from games.engine.assets import asset_dir
-from games.engine.commands import Command, CommandSpec
+from games.engine.commands import Command, CommandSpec, update_holds
 from games.engine.game import Game, Setting
 from physics.collision import SOLID_SPHERE, Body, contact_impulse
 
@@ -307,11 +307,9 @@ class PaddleGame(Game):
     def _command(self, name: str, value: object) -> None:
         p = self.paddle
         if name.startswith("move_"):
+            update_holds(p.holds, name, value)
             if value:
-                p.holds.add(name)
-                p.target = None
-            else:
-                p.holds.discard(name)
+                p.target = None  # the keys take over from the mouse
         elif name == "target_x":
             assert isinstance(value, float)
             p.target = (value, p.target[1] if p.target else p.y)

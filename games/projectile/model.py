@@ -23,7 +23,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from games.engine.commands import Command, CommandSpec
+from games.engine.commands import Command, CommandSpec, update_holds
 from games.engine.game import Game, Setting
 from physics.ode import FloatArray, locate_crossing
 from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, state
@@ -173,10 +173,7 @@ class ProjectileRange(Game):
 
     def _apply(self, name: str, value: object) -> None:
         if name in RATES:
-            if value:
-                self.holds.add(name)
-            else:
-                self.holds.discard(name)
+            update_holds(self.holds, name, value)
         elif name == "fire":
             if self._ball is None:
                 self._fire()
