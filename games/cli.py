@@ -1,15 +1,17 @@
 """``python -m games``: the launcher, ``list``, ``play`` and ``replay``.
 
-Public interface (keep the names): ``play GAME [--seed N] [--record FILE]
-[--size WxH]`` and ``replay FILE... [--render] [--screenshot TICK:PATH]
-[--check] [--update] [--size WxH]``. Exit status of ``replay``: 0 all ok,
-1 a mismatch, 2 an invalid file or bad arguments.
+Public interface (keep the names): ``list [--verbose]``, ``info GAME``,
+``play GAME [--seed N] [--set KEY=VALUE]... [--record FILE] [--size WxH]`` and
+``replay FILE... [--render] [--screenshot TICK:PATH] [--check] [--update]
+[--size WxH]``. Exit status of ``replay``: 0 all ok, 1 a mismatch, 2 an
+invalid file or bad arguments; of the others: 0, or 2 for bad arguments.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from collections.abc import Sequence
@@ -18,6 +20,10 @@ from pathlib import Path
 from physics.cli import OneLineParser
 
 from .engine import replay as rp
+from .engine.commands import RESTART
+from .engine.files import write_text
+from .engine.game import Game
+from .engine.settings import shown
 from .registry import GAMES, lookup
 
 
@@ -57,11 +63,18 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
                         help="window size (default 1280x720)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    sub.add_parser("list", help="print each game: its name, then a one-line description")
+    ls = sub.add_parser("list", help="print each game: its name, then a one-line description")
+    ls.add_argument("--verbose", "-v", action="store_true",
+                    help="also each game's settings and commands, with their ranges")
+    i = sub.add_parser("info", help="one game's settings and commands, with their ranges")
+    i.add_argument("game", choices=sorted(GAMES), metavar="GAME",
+                   help=f"one of: {', '.join(sorted(GAMES))}")
     p = sub.add_parser("play", help="play one game in a window")
     p.add_argument("game", choices=sorted(GAMES), metavar="GAME",
                    help=f"one of: {', '.join(sorted(GAMES))}")
     p.add_argument("--seed", type=_seed, default=0, help="random seed (default 0)")
+    p.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY=VALUE",
+                   help="a setting of the game (repeatable; `info GAME` lists them)")
     p.add_argument("--record", metavar="FILE", help="write a replay of the session to FILE")
     p.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
                    help="window size (default 1280x720)")
@@ -98,10 +111,10 @@ def replay_files(files: Sequence[str], *, render: bool = False,
             continue
         try:
             result = rp.run(replay, lookup, render=render, size=size,
-                            screenshots=dict(screenshots))
+                            screenshots=screenshots)
             if update:
                 replay.expect = rp.expect_from(result)
-                Path(path).write_text(replay.dumps(), encoding="utf-8")
+                write_text(path, replay.dumps())
         except (OSError, RuntimeError) as exc:  # pygame.error is a RuntimeError
             print(f"{path}: cannot write: {exc}", file=sys.stderr, flush=True)
             status = 2
@@ -121,11 +134,54 @@ def replay_files(files: Sequence[str], *, render: bool = False,
     return status
 
 
+def describe(game_cls: type[Game]) -> list[str]:
+    """The lines of ``info GAME``: title, description, settings, commands with their keys."""
+    lines = [f"{game_cls.name}: {game_cls.title} ({game_cls.category})",
+             f"  {game_cls.description}", f"  tick {game_cls.dt:g} s",
+             "  settings (--set KEY=VALUE):"]
+    lines += [f"    {s.name}: {s.help} [{s.describe()}]" for s in game_cls.setting_specs] or [
+        "    none"]
+    lines.append("  commands (replay names; keys):")
+    for spec in (*game_cls.commands, RESTART):
+        what: str = spec.kind
+        if spec.kind == "value":
+            what += " " + ("integer" if spec.integer else "number")
+            if math.isfinite(spec.low) or math.isfinite(spec.high):
+                what += f" in [{spec.low:g}, {spec.high:g}]"
+        keys = spec.key_help() or "mouse"
+        lines.append(f"    {spec.name} ({what}; {keys}): {spec.help}")
+    return lines
+
+
+def parse_settings(game_cls: type[Game], pairs: Sequence[str]) -> dict[str, object]:
+    """``--set KEY=VALUE`` pairs as checked setting values; ValueError naming a bad one."""
+    specs = {s.name: s for s in game_cls.setting_specs}
+    out: dict[str, object] = {}
+    for pair in pairs:
+        key, sep, text = pair.partition("=")
+        if not sep:
+            raise ValueError(f"expected KEY=VALUE, got {shown(pair)}")
+        spec = specs.get(key)
+        if spec is None:
+            known = ", ".join(sorted(specs)) or "none"
+            raise ValueError(f"unknown setting {shown(key)} for game {game_cls.name}"
+                             f" (known: {known})")
+        out[key] = spec.parse(text)
+    game_cls.check_settings(out)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
     if args.command == "list":
         for name, (game_cls, _) in GAMES.items():
             print(f"{name}\t{game_cls.description}")
+            if args.verbose:
+                print("\n".join(describe(game_cls)[2:]))
+        return 0
+    if args.command == "info":
+        print("\n".join(describe(GAMES[args.game][0])))
         return 0
     if args.command == "replay":
         os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
@@ -136,6 +192,12 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     from .engine import app
 
+    settings: dict[str, object] = {}
+    if args.command == "play":
+        try:
+            settings = parse_settings(GAMES[args.game][0], args.settings)
+        except ValueError as exc:
+            parser.error(f"argument --set: {exc}")
     if args.command == "play" and args.record:
         folder = Path(args.record).resolve().parent
         if not folder.is_dir():
@@ -144,7 +206,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 2
     try:
         if args.command == "play":
-            app.play(GAMES[args.game], seed=args.seed, record=args.record, size=args.size)
+            app.play(GAMES[args.game], seed=args.seed, settings=settings, record=args.record,
+                     size=args.size)
         else:
             app.launcher(GAMES, size=args.size)
     except pygame.error as exc:

@@ -16,9 +16,10 @@ import pygame
 from . import widgets as w
 from .assets import Sounds, image
 from .commands import RESTART, Command, CommandSpec
+from .files import save_image, write_text
+from .frame import draw_frame
 from .game import Game, View
 from .loop import FixedLoop, Session
-from .replay import Replay, RunResult, expect_from
 
 STANDARD_KEYS = (
     ("F1 / H", "show or hide this help"),
@@ -93,7 +94,7 @@ def _screenshot(surface: pygame.Surface, game_name: str) -> Path:
     while path.exists():
         n += 1
         path = folder / f"{game_name}-{stamp}-{n}.png"
-    pygame.image.save(surface, str(path))
+    save_image(surface, path)
     return path
 
 
@@ -130,7 +131,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
     pygame.display.set_caption(f"{game_cls.title} - physics games")
     bindings = Bindings(game_cls.commands)
     loop = FixedLoop(game_cls.dt)
-    sounds = Sounds()
+    sounds = Sounds(game_cls.sounds)
     clock = pygame.time.Clock()
     show_help = False
     outcome = ""
@@ -186,7 +187,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
         for name in happened:
             sounds.play(name)
         screen = _display()
-        view.draw(screen, loop.alpha)
+        draw_frame(view, screen, loop.alpha)
         _status(screen, loop)
         if show_help:
             draw_help(screen, game_cls)
@@ -195,12 +196,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
         if max_frames is not None and frames >= max_frames:
             outcome = "quit"
     if record:
-        result = RunResult(game.summary(), game.digest(), session.ticks, 0.0,
-                           session.ticks * game.dt)
-        replay = Replay(game_cls.name, seed, session.ticks,
-                        [(t, n, v) for t, n, v in session.log],  # type: ignore[misc]
-                        dict(settings or {}), expect_from(result))
-        Path(record).write_text(replay.dumps(), encoding="utf-8")
+        write_text(record, session.to_replay().dumps())
         print(f"recorded {session.ticks} ticks to {record}", flush=True)
     return outcome
 
@@ -209,15 +205,15 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
 
 
 def thumbnail(classes: GameClasses, size: tuple[int, int] = (256, 144)) -> pygame.Surface:
-    """A small picture of a game: its view after a short scripted demo."""
+    """A small picture of a game: its view after its scripted demo (``Game.demo``)."""
     game_cls, view_cls = classes
     game = game_cls()
     session = Session(game, 0)
-    fire = next((s.name for s in game_cls.commands if s.kind == "press"), None)
-    if fire is not None:
-        session.tick([(fire, None)])
-    for _ in range(30):
-        session.tick([])
+    script: dict[int, list[Command]] = {}
+    for tick, name, value in game_cls.demo:
+        script.setdefault(tick, []).append((name, value))
+    for tick in range(game_cls.demo_ticks):
+        session.tick(script.get(tick, []))
     big = pygame.Surface((size[0] * 4, size[1] * 4))
     view_cls(game).draw(big, 1.0)
     return pygame.transform.smoothscale(big, size)

@@ -3,26 +3,33 @@
 * Fonts: the first ``assets/fonts/*.ttf`` if there is one, else pygame's
   bundled default font; cached per size.
 * Images: ``assets/images/NAME.png``, cached.
-* Sounds: synthesised at start-up with numpy (short tones and noise bursts),
-  played through ``pygame.mixer`` when an audio device opens, silently off
-  when none does.
+* Sounds: each game declares a :class:`~games.engine.tones.Tone` per event
+  (``Game.sounds``); they are synthesised at start-up with numpy and played
+  through ``pygame.mixer`` when an audio device opens, silently off when none
+  does.
 """
 
 from __future__ import annotations
 
 import importlib.resources
+from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
 
 import numpy as np
 import pygame
 
-SAMPLE_RATE = 22050
+from .tones import SAMPLE_RATE, Tone, samples
 
 
 def asset_dir() -> Path:
     """The folder of the ``games.assets`` package (``assets/`` in a checkout)."""
     return Path(str(importlib.resources.files("games.assets")))
+
+
+def data_names(folder: str) -> tuple[str, ...]:
+    """The names of the data files (``*.json``) in ``assets/FOLDER``, sorted."""
+    return tuple(sorted(p.stem for p in (asset_dir() / folder).glob("*.json")))
 
 
 @cache
@@ -43,39 +50,10 @@ def image(name: str) -> pygame.Surface:
     return pygame.image.load(str(path))
 
 
-def _tone(freq: float, seconds: float, volume: float, noise: float = 0.0,
-          sweep: float = 0.0) -> np.ndarray:
-    n = int(SAMPLE_RATE * seconds)
-    t = np.arange(n) / SAMPLE_RATE
-    phase = 2 * np.pi * (freq * t + 0.5 * sweep * t * t)
-    rng = np.random.default_rng(int(freq))
-    wave = (1 - noise) * np.sin(phase) + noise * rng.uniform(-1, 1, n)
-    envelope = np.minimum(1.0, t / 0.005) * np.exp(-t * 6.0 / seconds)
-    samples: np.ndarray = (wave * envelope * volume * 32767).astype(np.int16)
-    return samples
-
-
-SOUNDS = {
-    "fire": dict(freq=180.0, seconds=0.18, volume=0.5, noise=0.6, sweep=-400.0),
-    "land": dict(freq=90.0, seconds=0.25, volume=0.6, noise=0.8),
-    "hit": dict(freq=660.0, seconds=0.35, volume=0.4, sweep=600.0),
-    "bounce": dict(freq=440.0, seconds=0.08, volume=0.4, noise=0.2),
-    "swing": dict(freq=300.0, seconds=0.12, volume=0.4, noise=0.7, sweep=-800.0),
-    "holed": dict(freq=520.0, seconds=0.5, volume=0.4, sweep=300.0),
-    "water": dict(freq=120.0, seconds=0.4, volume=0.5, noise=0.9),
-    "paddle": dict(freq=220.0, seconds=0.07, volume=0.5, noise=0.1),
-    "wall": dict(freq=880.0, seconds=0.04, volume=0.25),
-    "brick": dict(freq=660.0, seconds=0.06, volume=0.35, noise=0.2),
-    "broken": dict(freq=330.0, seconds=0.15, volume=0.4, noise=0.6, sweep=-500.0),
-    "power": dict(freq=440.0, seconds=0.3, volume=0.35, sweep=1200.0),
-    "lost": dict(freq=300.0, seconds=0.5, volume=0.4, sweep=-400.0),
-}
-
-
 class Sounds:
-    """Plays the synthesised sounds by name; does nothing when there is no audio."""
+    """Plays a game's synthesised sounds by event name; does nothing when there is no audio."""
 
-    def __init__(self) -> None:
+    def __init__(self, tones: Mapping[str, Tone]) -> None:
         self._sounds: dict[str, pygame.mixer.Sound] = {}
         try:
             if not pygame.mixer.get_init():
@@ -86,11 +64,11 @@ class Sounds:
         if mixer is None:
             return
         channels = mixer[2]
-        for name, params in SOUNDS.items():
-            samples = _tone(**params)
+        for name, tone in tones.items():
+            wave = samples(tone)
             if channels > 1:
-                samples = np.repeat(samples[:, None], channels, axis=1)
-            self._sounds[name] = pygame.sndarray.make_sound(np.ascontiguousarray(samples))
+                wave = np.repeat(wave[:, None], channels, axis=1)
+            self._sounds[name] = pygame.sndarray.make_sound(np.ascontiguousarray(wave))
 
     @property
     def enabled(self) -> bool:

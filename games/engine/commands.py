@@ -79,12 +79,9 @@ class CommandSpec:
         return "/".join(k.upper() if len(k) == 1 else k for k in keys)
 
 
-def update_holds(holds: set[str], name: str, down: object) -> None:
-    """Track a hold command: ``name`` is held from a true value until a false one."""
-    if down:
-        holds.add(name)
-    else:
-        holds.discard(name)
+RESERVED_KEYS = ("f1", "h", "p", "o", "[", "]", "r", "f12", "escape")
+"""Keys the window keeps for itself (help, pause, one tick, speed, restart, screenshot,
+back); no game may bind them."""
 
 
 RESTART = CommandSpec("restart", "press", "restart the game with the same seed", ("r",))

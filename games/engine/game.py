@@ -1,17 +1,28 @@
 """The game contract: rules that know nothing of drawing, events or the wall clock.
 
-A game subclasses :class:`Game` and declares:
+A game subclasses :class:`Game` and declares, as class attributes:
 
-* ``name`` (used on the command line), ``title`` and a one-line ``description``;
+* ``name`` (used on the command line), ``title``, a one-line ``description``
+  and a launcher ``category``;
 * ``dt``, its fixed physics tick in seconds;
-* ``commands``, the :class:`CommandSpec` list it understands;
-* ``defaults``, its settings and their default values (the type of each
-  default is the type a replay's setting must have).
+* ``commands``, the :class:`CommandSpec` list it understands, and
+  ``setting_specs``, the :class:`SettingSpec` list it can be set up with;
+* ``sounds``: the :class:`Tone` of each event it reports in ``events``;
+* ``demo``: a few ``(tick, command, value)`` and ``demo_ticks``, the scripted
+  start the launcher's thumbnail shows.
 
-and implements :meth:`Game.reset`, :meth:`Game.step`, :meth:`Game.summary`
-and :meth:`Game.state_values` (the numbers its physics state is made of;
-:meth:`Game.digest` hashes them). Its view, a :class:`View` subclass, draws
-a state onto any ``pygame.Surface``.
+It implements :meth:`Game.setup` (a new game from a seed), :meth:`Game.command`
+(one command; optional), :meth:`Game.advance` (one tick of physics and rules),
+:meth:`Game.summary` and :meth:`Game.state_values` (the numbers its physics
+state is made of; :meth:`Game.digest` hashes them). The engine owns the rest
+of the tick: :meth:`Game.step` clears ``events``, tracks hold commands in
+``holds``, hands each checked command to :meth:`Game.command`, calls
+:meth:`Game.advance` and counts ``ticks``; :meth:`Game.reset` clears the
+engine's state and calls :meth:`Game.setup`. Its view, a :class:`View`
+subclass, draws a state onto any ``pygame.Surface``.
+
+A game is built by the engine and reset before its first tick (``Session``
+does both); :meth:`Game.new` does the same for a script or a test.
 """
 
 from __future__ import annotations
@@ -21,14 +32,18 @@ import math
 import struct
 from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, ClassVar, TypeVar, final
 
-from .commands import RESTART, Command, CommandSpec
+from .commands import RESTART, Command, CommandSpec, CommandValue
+from .settings import Setting, SettingSpec, check_all
+from .tones import Tone
 
 if TYPE_CHECKING:
     import pygame
 
-Setting = bool | int | float | str
+__all__ = ["Game", "Setting", "SettingSpec", "Tone", "View"]
+G = TypeVar("G", bound="Game")
+T = TypeVar("T", bool, int, float, str)
 
 
 class Game(ABC):
@@ -37,44 +52,65 @@ class Game(ABC):
     name: ClassVar[str]
     title: ClassVar[str]
     description: ClassVar[str]
+    category: ClassVar[str] = "Games"
     dt: ClassVar[float]
     commands: ClassVar[tuple[CommandSpec, ...]]
-    defaults: ClassVar[Mapping[str, Setting]] = {}
+    setting_specs: ClassVar[tuple[SettingSpec, ...]] = ()
+    sounds: ClassVar[Mapping[str, Tone]] = {}
+    demo: ClassVar[tuple[tuple[int, str, CommandValue], ...]] = ()
+    demo_ticks: ClassVar[int] = 30
 
     def __init__(self, settings: Mapping[str, object] | None = None) -> None:
         self.settings: dict[str, Setting] = self.check_settings(settings or {})
         self.seed = 0
         self.ticks = 0
-        """Ticks since reset; each game's step counts them."""
+        """Ticks since reset, counted by the engine's :meth:`step`."""
         self.events: list[str] = []
         """What happened during the last step ("fire", "land"...), for sounds and banners."""
+        self.holds: set[str] = set()
+        """The hold commands that are down now (tracked by the engine's :meth:`step`)."""
         self.message = ""
         """The latest thing to tell the player, and the tick it was said on (for a banner)."""
         self.message_tick = 0
 
+    @classmethod
+    def new(cls: type[G], seed: int = 0, settings: Mapping[str, object] | None = None) -> G:
+        """A game built with ``settings`` and reset to ``seed``: ready for its first step."""
+        game = cls(settings)
+        game.reset(seed)
+        return game
+
     def say(self, message: str) -> None:
-        """Tell the player ``message`` now (the view shows it as a fading banner)."""
+        """Tell the player ``message`` now (the window shows it as a fading banner)."""
         self.message = message
         self.message_tick = self.ticks
 
+    # --- settings ----------------------------------------------------------------------
     @classmethod
     def check_settings(cls, settings: Mapping[str, object]) -> dict[str, Setting]:
-        """Defaults overridden by ``settings``; ValueError naming an unknown or mistyped key."""
-        out = dict(cls.defaults)
-        for key, value in settings.items():
-            if key not in cls.defaults:
-                known = ", ".join(sorted(cls.defaults)) or "none"
-                raise ValueError(f"unknown setting {key!r} for game {cls.name} (known: {known})")
-            want = type(cls.defaults[key])
-            ok = isinstance(value, want) and not (want is not bool and isinstance(value, bool))
-            if want is float and isinstance(value, int) and not isinstance(value, bool):
-                value, ok = float(value), True
-            if not ok:
-                raise ValueError(f"setting {key!r} must be a {want.__name__}, got {value!r}")
-            assert isinstance(value, bool | int | float | str)
-            out[key] = value
-        return out
+        """Defaults overridden by ``settings``; ValueError naming an unknown or bad one.
 
+        Checks each value against its :class:`SettingSpec`, then the game's
+        :meth:`check_setting_values` for rules that join several settings.
+        Nothing is built: a replay's settings are checked with this alone.
+        """
+        values = check_all(cls.setting_specs, settings, cls.name)
+        cls.check_setting_values(values)
+        return values
+
+    @classmethod
+    def check_setting_values(cls, values: Mapping[str, Setting]) -> None:
+        """Rules across settings (min <= max...); raise ValueError. None by default."""
+        return
+
+    def setting(self, name: str, kind: type[T]) -> T:
+        """The value of setting ``name``, which the spec says is a ``kind``."""
+        value = self.settings[name]
+        if not isinstance(value, kind):
+            raise TypeError(f"setting {name!r} is a {type(value).__name__}, not {kind.__name__}")
+        return value
+
+    # --- commands ----------------------------------------------------------------------
     @classmethod
     def spec(cls, name: str) -> CommandSpec | None:
         """The spec of command ``name`` (the game's, or the engine's ``restart``), or None."""
@@ -82,13 +118,51 @@ class Game(ABC):
             return RESTART
         return next((c for c in cls.commands if c.name == name), None)
 
-    @abstractmethod
+    # --- the engine's part of the tick -------------------------------------------------
+    @final
     def reset(self, seed: int) -> None:
-        """Start over; every random choice comes from a generator seeded with ``seed``."""
+        """Start over from ``seed``: clear the engine's state, then the game's :meth:`setup`."""
+        self.seed = seed
+        self.ticks = 0
+        self.events = []
+        self.holds = set()
+        self.message = ""
+        self.message_tick = 0
+        self.setup(seed)
+
+    @final
+    def step(self, commands: Sequence[Command], dt: float) -> None:
+        """One tick: check and hand over ``commands``, advance by ``dt`` s, count the tick.
+
+        A hold command updates ``holds`` before the game's :meth:`command` sees it.
+        """
+        self.events = []
+        for name, value in commands:
+            spec = self.spec(name)
+            if spec is None or spec is RESTART:
+                raise ValueError(f"unknown command {name!r} for game {self.name}")
+            value = spec.check(value)
+            if spec.kind == "hold":
+                if value:
+                    self.holds.add(name)
+                else:
+                    self.holds.discard(name)
+            self.command(name, value)
+        self.advance(dt)
+        self.ticks += 1
+
+    # --- what a game implements ----------------------------------------------------------
+    @abstractmethod
+    def setup(self, seed: int) -> None:
+        """A new game: every random choice comes from a generator seeded with ``seed``."""
+
+    def command(self, name: str, value: CommandValue) -> None:
+        """Apply one checked command (holds are already in ``holds``). Nothing by default."""
+        return
 
     @abstractmethod
-    def step(self, commands: Sequence[Command], dt: float) -> None:
-        """Apply this tick's commands, then advance the physics by ``dt`` seconds."""
+    def advance(self, dt: float) -> None:
+        """Advance the physics and the rules by ``dt`` seconds."""
 
     @abstractmethod
     def summary(self) -> dict[str, object]:
@@ -119,7 +193,14 @@ def _finite(value: object) -> bool:
 
 
 class View(ABC):
-    """Draws a game's state onto any surface; turns mouse events into commands."""
+    """Draws a game's state onto any surface; turns mouse events into commands.
+
+    The window draws the banner (:meth:`Game.say`) and the help hint on top;
+    ``banner_top`` is the fraction of the height where the banner's top may
+    go without hiding what the view needs the player to see.
+    """
+
+    banner_top: ClassVar[float] = 0.3
 
     def __init__(self, game: Game) -> None:
         self.game = game
@@ -128,6 +209,10 @@ class View(ABC):
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         """Draw the current state. ``alpha`` in [0, 1] is how far the clock is past the
         last tick, for interpolating between the previous and the current state."""
+
+    def banner_visible(self) -> bool:
+        """False while the view shows the message its own way (a scorecard, an end screen)."""
+        return True
 
     def mouse_commands(self, event: pygame.event.Event,
                        surface: pygame.Surface) -> list[Command]:

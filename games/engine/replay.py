@@ -19,12 +19,13 @@ from __future__ import annotations
 import json
 import math
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from .commands import CommandValue
+from .files import save_image
 from .game import Game, View
 from .loop import Session
 
@@ -131,7 +132,7 @@ def parse(text: str, lookup: GameLookup, source: str = "replay") -> Replay:
     if not isinstance(settings, dict):
         raise fail(f"settings must be an object, got {settings!r}")
     try:
-        game_cls(settings)  # the game's own checks too (a known course, a model in range...)
+        game_cls.check_settings(settings)  # the specs and the game's own rules, nothing built
     except ValueError as exc:
         raise fail(f"settings: {exc}") from None
     ticks = data["ticks"]
@@ -206,24 +207,30 @@ def commands_by_tick(replay: Replay) -> dict[int, list[tuple[str, CommandValue]]
 
 
 def run(replay: Replay, lookup: GameLookup, *, render: bool = False,
-        size: tuple[int, int] = (1280, 720), screenshots: Mapping[int, str] | None = None,
+        size: tuple[int, int] = (1280, 720),
+        screenshots: Sequence[tuple[int, str]] | Mapping[int, str] = (),
         ) -> RunResult:
     """Run a replay headless as fast as possible.
 
-    ``render`` draws every tick to an offscreen surface of ``size``;
-    ``screenshots`` maps a tick count to a PNG path, saved after that many
-    ticks (0 = before the first).
+    ``render`` draws every tick (and the window's banner and hint) to an
+    offscreen surface of ``size``; ``screenshots`` lists ``(tick, path)``
+    pairs (or maps ticks to paths): a PNG saved after that many ticks (0 =
+    before the first), several at one tick all saved.
     """
     classes = lookup(replay.game)
     assert classes is not None
     game_cls, view_cls = classes
     game = game_cls(replay.settings)
     session = Session(game, replay.seed)
-    shots = dict(screenshots or {})
+    pairs = screenshots.items() if isinstance(screenshots, Mapping) else screenshots
+    shots: dict[int, list[str]] = {}
+    for shot_tick, shot_path in pairs:
+        shots.setdefault(shot_tick, []).append(shot_path)
     surface = view = None
     if render or shots:
         import pygame
 
+        from .frame import draw_frame
         from .headless import init_headless
 
         init_headless()
@@ -234,12 +241,10 @@ def run(replay: Replay, lookup: GameLookup, *, render: bool = False,
 
     def snap(tick: int) -> None:
         if view is not None and surface is not None and (render or tick in shots):
-            view.draw(surface, 1.0)
-            if tick in shots:
-                import pygame
-
-                Path(shots[tick]).parent.mkdir(parents=True, exist_ok=True)
-                pygame.image.save(surface, shots[tick])
+            draw_frame(view, surface, 1.0)
+            for shot in shots.get(tick, []):
+                Path(shot).parent.mkdir(parents=True, exist_ok=True)
+                save_image(surface, shot)
 
     start = time.perf_counter()
     snap(0)
@@ -277,5 +282,10 @@ def _same(want: object, got: object) -> bool:
 
 
 def expect_from(result: RunResult) -> dict[str, Any]:
-    """The ``expect`` block that a run produces (for ``--update`` and recording)."""
+    """The ``expect`` block that a run produces (for ``--update``)."""
     return {"summary": json.loads(json.dumps(result.summary)), "digest": result.digest}
+
+
+def expect_of(game: Game) -> dict[str, Any]:
+    """The ``expect`` block of a game's current state (for recording)."""
+    return {"summary": json.loads(json.dumps(game.summary())), "digest": game.digest()}

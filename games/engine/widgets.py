@@ -127,27 +127,35 @@ def power_meter(surface: pygame.Surface, rect: pygame.Rect, fraction: float,
         text(surface, label, (rect.left, rect.top - 4), 16, anchor="bottomleft")
 
 
-def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int = 40,
-           color: Color = ACCENT) -> None:
-    """A centred message across the upper third; ``fade`` in [0, 1] sets its opacity."""
+def scaled(size: int, surface: pygame.Surface) -> int:
+    """A text size of ``size`` px at 720 px of height, grown with taller surfaces."""
+    return max(size, round(size * surface.get_height() / 720))
+
+
+def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int = 30,
+           top: int | None = None) -> None:
+    """A centred message in a dark box with a gold edge; ``fade`` in [0, 1] sets its opacity.
+
+    White on a near-opaque box, so it stays readable over any scene while it
+    fades. ``top`` is the box's top edge in pixels (default: a quarter down).
+    """
     if not message or fade <= 0:
         return
-    image = font(size, True).render(message, True, color)
-    pad = 14
-    box = pygame.Surface((image.get_width() + 2 * pad, image.get_height() + 2 * pad),
+    fade = min(fade, 1.0)
+    image = font(scaled(size, surface), True).render(message, True, WHITE)
+    if image.get_width() > surface.get_width() - 40:  # never wider than the window
+        k = (surface.get_width() - 40) / image.get_width()
+        image = pygame.transform.smoothscale(image, (max(round(image.get_width() * k), 1),
+                                                     max(round(image.get_height() * k), 1)))
+    pad = max(8, image.get_height() // 3)
+    box = pygame.Surface((image.get_width() + 2 * pad, image.get_height() + pad),
                          pygame.SRCALPHA)
-    box.fill((*PANEL, round(200 * min(fade, 1.0))))
-    image.set_alpha(round(255 * min(fade, 1.0)))
-    box.blit(image, (pad, pad))
-    surface.blit(box, box.get_rect(center=(surface.get_width() // 2,
-                                           surface.get_height() // 3)))
-
-
-def fading_banner(surface: pygame.Surface, message: str, age_ticks: int, duration_ticks: int,
-                  size: int = 40) -> None:
-    """:func:`banner` for a message said ``age_ticks`` ago, gone after ``duration_ticks``."""
-    if 0 <= age_ticks < duration_ticks:
-        banner(surface, message, 1.0 - age_ticks / duration_ticks, size)
+    box.fill((*PANEL, round(235 * fade)))
+    pygame.draw.rect(box, (*ACCENT, round(255 * fade)), box.get_rect(), 2, border_radius=6)
+    image.set_alpha(round(255 * fade))
+    box.blit(image, (pad, pad // 2))
+    y = surface.get_height() // 4 if top is None else top
+    surface.blit(box, box.get_rect(midtop=(surface.get_width() // 2, y)))
 
 
 @dataclass

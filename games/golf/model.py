@@ -19,14 +19,16 @@ spot (stroke and distance). A hole ends in the cup, or picked up at 12.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
+from functools import partial
 from typing import ClassVar
 
 import numpy as np
 import pymunk
 
-from games.engine.commands import Command, CommandSpec, update_holds
-from games.engine.game import Game, Setting
+from games.engine.assets import data_names
+from games.engine.commands import CommandSpec, CommandValue
+from games.engine.game import Game, SettingSpec, Tone
 from physics import golf
 from physics.projectile import VX, VY, VZ, Projectile, X, Y, Z, fly
 
@@ -90,23 +92,31 @@ class Golf(Game):
         CommandSpec("aim", "value", "aim direction, deg from +x (mouse in the top view)",
                     low=-180.0, high=180.0),
     )
-    defaults: ClassVar[Mapping[str, Setting]] = {"course": "meadow"}
+    setting_specs = (
+        SettingSpec("course", "meadow", "a course file in assets/courses",
+                    choices=partial(data_names, "courses")),
+    )
+    sounds: ClassVar[Mapping[str, Tone]] = {
+        "swing": Tone(300.0, 0.12, 0.4, noise=0.7, sweep=-800.0),
+        "land": Tone(90.0, 0.25, 0.6, noise=0.8),
+        "bounce": Tone(440.0, 0.08, 0.4, noise=0.2),
+        "stopped": Tone(260.0, 0.06, 0.2, noise=0.3),
+        "holed": Tone(520.0, 0.5, 0.4, sweep=300.0),
+        "water": Tone(120.0, 0.4, 0.5, noise=0.9),
+        "out_of_bounds": Tone(200.0, 0.35, 0.4, sweep=-300.0),
+    }
+    demo = ((0, "swing", None), (16, "swing", None), (22, "swing", None))
+    demo_ticks = 70
 
     def __init__(self, settings: Mapping[str, object] | None = None) -> None:
         super().__init__(settings)
-        course = self.settings["course"]
-        assert isinstance(course, str)
-        self.course: Course = load_course(course)
-        self.reset(0)
+        self.course: Course = load_course(self.setting("course", str))
 
     # --- set-up ------------------------------------------------------------------------
-    def reset(self, seed: int) -> None:
-        self.seed = seed
+    def setup(self, seed: int) -> None:
         self.hole_index = 0
         self.scores: list[int] = []
         self.penalties = 0
-        self.ticks = 0
-        self.events = []
         self.last_shot: dict[str, object] | None = None
         self._start_hole()
 
@@ -129,7 +139,7 @@ class Golf(Game):
         self.meter_t = 0.0
         self.power = 0.0
         self.accuracy = 0.0
-        self.holds: set[str] = set()
+        self.holds.clear()
         pin = self.hole.pin
         self.aim_deg = math.degrees(math.atan2(pin[1] - y, pin[0] - x))
         self.lie = self.hole.ground_at(x, y)
@@ -166,10 +176,7 @@ class Golf(Game):
         return CLUB_ORDER[0]
 
     # --- the tick ----------------------------------------------------------------------
-    def step(self, commands: Sequence[Command], dt: float) -> None:
-        self.events = []
-        for name, value in commands:
-            self._command(name, value)
+    def advance(self, dt: float) -> None:
         if self.phase in ("aim", "power", "accuracy"):
             turn = (("aim_left" in self.holds) - ("aim_right" in self.holds)) * AIM_RATE * dt
             self.aim_deg = (self.aim_deg + turn + 180.0) % 360.0 - 180.0
@@ -190,7 +197,6 @@ class Golf(Game):
                 if self.phase != "roll":
                     break
                 self._roll(dt / ROLL_SUBSTEPS)
-        self.ticks += 1
 
     @property
     def meter(self) -> float:
@@ -206,10 +212,8 @@ class Golf(Game):
     def _power_time(self) -> float:
         return PUTT_POWER_TIME if self.club == "putter" else POWER_TIME
 
-    def _command(self, name: str, value: object) -> None:
-        if name in ("aim_left", "aim_right"):
-            update_holds(self.holds, name, value)
-        elif name == "aim" and self.phase == "aim":
+    def command(self, name: str, value: CommandValue) -> None:
+        if name == "aim" and self.phase == "aim":
             assert isinstance(value, float)
             self.aim_deg = value
         elif name in ("club_next", "club_prev") and self.phase == "aim" and self.club != "putter":

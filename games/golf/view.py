@@ -24,7 +24,6 @@ COLORS = {
 SKY_TOP, SKY_BOTTOM = (80, 130, 200), (185, 215, 240)
 SOIL = (70, 118, 62)
 FLAG = (230, 60, 60)
-BANNER_TICKS = 60  # 3 s of game time
 
 
 class GolfView(View):
@@ -74,8 +73,9 @@ class GolfView(View):
         self._meter(surface)
         if g.phase in ("holed", "done"):
             self._scorecard(surface)
-        elif g.message:
-            w.fading_banner(surface, g.message, g.ticks - g.message_tick, BANNER_TICKS, 30)
+
+    def banner_visible(self) -> bool:
+        return self.game.phase not in ("holed", "done")  # the scorecard says it
 
     def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
         g, hole = self.game, self.game.hole
@@ -235,8 +235,6 @@ class GolfView(View):
                          f"carry {shot['carry_m']:.1f} m, apex {shot['apex_m']:.1f} m"]
             rows.append(f"total {shot['total_m']:.1f} m")
             w.panel(surface, rows, (10, rect.bottom + 8), 16, title="last shot")
-        w.text(surface, "H: help", (surface.get_width() - 10, surface.get_height() - 6), 14,
-               anchor="bottomright")
 
     def _to_par(self) -> int:
         g = self.game

@@ -2,21 +2,24 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from typing import ClassVar
 
 import pygame
 
 from games.engine import widgets as w
 from games.engine.camera import Camera
-from games.engine.commands import Command, CommandSpec, update_holds
-from games.engine.game import Game, Setting, View
+from games.engine.commands import Command, CommandSpec, CommandValue
+from games.engine.game import Game, SettingSpec, Tone, View
 
 from .classic import DT, HEIGHT, PADDLE_FACE, PADDLE_HALF, PADDLE_RANGE, RADIUS, WIDTH
 from .classic import ClassicPaddle as Rules
 
 SLIDER_SPEED = 150.0
 """px/s while paddle_up/paddle_down is held (the book moves a slider)."""
+MAX_SPEED = 1000.0
+"""px/s: the largest starting ball speed component a setting may ask for (the book's
+sliders go to a few hundred; faster balls cross the box in a tick or two)."""
 
 
 class ClassicPaddleGame(Game):
@@ -30,29 +33,32 @@ class ClassicPaddleGame(Game):
         CommandSpec("paddle", "value", "paddle centre, px (mouse)", low=PADDLE_RANGE[0],
                     high=PADDLE_RANGE[1]),
     )
-    defaults: ClassVar[Mapping[str, Setting]] = {"vx": 100.0, "vz": -80.0, "paddle": 100.0}
+    category = "Book programs"
+    setting_specs = (
+        SettingSpec("vx", 100.0, "the ball's starting x velocity, px/s", low=-MAX_SPEED,
+                    high=MAX_SPEED),
+        SettingSpec("vz", -80.0, "the ball's starting z velocity, px/s", low=-MAX_SPEED,
+                    high=MAX_SPEED),
+        SettingSpec("paddle", 100.0, "the paddle's starting centre, px", low=PADDLE_RANGE[0],
+                    high=PADDLE_RANGE[1]),
+    )
+    sounds: ClassVar[Mapping[str, Tone]] = {
+        "paddle": Tone(220.0, 0.07, 0.5, noise=0.1),
+        "wall": Tone(880.0, 0.04, 0.25),
+    }
+    demo_ticks = 40
 
-    def __init__(self, settings: Mapping[str, object] | None = None) -> None:
-        super().__init__(settings)
-        self.reset(0)
+    def setup(self, seed: int) -> None:
+        self.rules = Rules(vx=self.setting("vx", float), vz=self.setting("vz", float))
+        self.rules.set_paddle(self.setting("paddle", float))
 
-    def reset(self, seed: int) -> None:
-        self.seed = seed
-        vx, vz, pz = (float(self.settings[k]) for k in ("vx", "vz", "paddle"))
-        self.rules = Rules(vx=vx, vz=vz)
-        self.rules.set_paddle(pz)
-        self.holds: set[str] = set()
-        self.events = []
+    def command(self, name: str, value: CommandValue) -> None:
+        if name == "paddle":
+            assert isinstance(value, float)
+            self.rules.set_paddle(value)
 
-    def step(self, commands: Sequence[Command], dt: float) -> None:
-        self.events = []
+    def advance(self, dt: float) -> None:
         r = self.rules
-        for name, value in commands:
-            if name == "paddle":
-                assert isinstance(value, float)
-                r.set_paddle(value)
-            else:
-                update_holds(self.holds, name, value)
         move = ("paddle_up" in self.holds) - ("paddle_down" in self.holds)
         r.set_paddle(r.paddle_z + move * SLIDER_SPEED * dt)
         before = len(r.events)
@@ -93,7 +99,7 @@ class ClassicPaddleView(View):
                f" px/s   returns {sum(1 for e in r.events if e[1] == 'paddle')}   {status}",
                (12, 12), 18, (30, 30, 30))
         w.text(surface, "Up/Down or the mouse move the paddle; the ball must be wholly inside"
-               " it to bounce (the book's rule).   H: help", (12, surface.get_height() - 8), 15,
+               " it to bounce (the book's rule).", (12, surface.get_height() - 8), 15,
                (60, 60, 60), "bottomleft")
 
     def mouse_commands(self, event: pygame.event.Event,

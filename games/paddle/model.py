@@ -24,16 +24,17 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import partial
 from typing import ClassVar
 
 import numpy as np
 import pymunk
 
-from games.engine.assets import asset_dir
-from games.engine.commands import Command, CommandSpec, update_holds
-from games.engine.game import Game, Setting
+from games.engine.assets import asset_dir, data_names
+from games.engine.commands import CommandSpec, CommandValue
+from games.engine.game import Game, SettingSpec, Tone
 from physics.collision import SOLID_SPHERE, Body, contact_impulse
 
 WIDTH, HEIGHT = 16.0, 10.0
@@ -156,7 +157,6 @@ class Paddle:
     vy: float = 0.0
     width: float = PADDLE_WIDTH
     target: tuple[float, float] | None = None
-    holds: set[str] = field(default_factory=set)
 
 
 class PaddleGame(Game):
@@ -174,26 +174,37 @@ class PaddleGame(Game):
         CommandSpec("target_x", "value", "paddle target x, m (mouse)", low=0.0, high=WIDTH),
         CommandSpec("target_y", "value", "paddle target y, m (mouse)", low=0.0, high=HEIGHT),
     )
-    defaults: ClassVar[Mapping[str, Setting]] = {"levels": "paddle", "autopilot": False}
+    setting_specs = (
+        SettingSpec("levels", "paddle", "a level set file in assets/levels",
+                    choices=partial(data_names, "levels")),
+        SettingSpec("autopilot", False, "let the computer play (the launcher's demo)"),
+    )
+    sounds: ClassVar[Mapping[str, Tone]] = {
+        "paddle": Tone(220.0, 0.07, 0.5, noise=0.1),
+        "wall": Tone(880.0, 0.04, 0.25),
+        "brick": Tone(660.0, 0.06, 0.35, noise=0.2),
+        "broken": Tone(330.0, 0.15, 0.4, noise=0.6, sweep=-500.0),
+        "power": Tone(440.0, 0.3, 0.35, sweep=1200.0),
+        "lost": Tone(300.0, 0.5, 0.4, sweep=-400.0),
+        "launch": Tone(500.0, 0.08, 0.3, noise=0.3, sweep=800.0),
+        "ball": Tone(990.0, 0.05, 0.3, noise=0.1),
+        "cleared": Tone(520.0, 0.6, 0.4, sweep=500.0),
+    }
+    demo = ((5, "launch", None), (6, "move_right", True), (20, "move_right", False))
+    demo_ticks = 40
 
     def __init__(self, settings: Mapping[str, object] | None = None) -> None:
         super().__init__(settings)
-        name = self.settings["levels"]
-        assert isinstance(name, str)
-        self.levels = load_levels(name)
-        self.reset(0)
+        self.levels = load_levels(self.setting("levels", str))
 
     # --- set-up ------------------------------------------------------------------------
-    def reset(self, seed: int) -> None:
-        self.seed = seed
+    def setup(self, seed: int) -> None:
         self.rng = np.random.default_rng(seed)
-        self.ticks = 0
         self.score = 0
         self.lives = LIVES
         self.phase = "play"
         self.overlay = False
         self.paddle_hits = 0
-        self.events = []
         self.contacts: list[Contact] = []
         self.level_index = 0
         self._start_level()
@@ -224,6 +235,7 @@ class PaddleGame(Game):
                 self.space.add(shape)
                 self.bricks.append(Brick(x, y, hp, POWER_UPS.get(ch), shape))
         self.paddle = Paddle()
+        self.holds.clear()
         self.paddle_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
         self.paddle_shape = pymunk.Poly.create_box(self.paddle_body,
                                                    (PADDLE_WIDTH, PADDLE_HEIGHT))
@@ -260,12 +272,9 @@ class PaddleGame(Game):
         self.space.reindex_shapes_for_body(self.paddle_body)
 
     # --- the tick ----------------------------------------------------------------------
-    def step(self, commands: Sequence[Command], dt: float) -> None:
-        self.events = []
-        for name, value in commands:
-            self._command(name, value)
+    def advance(self, dt: float) -> None:
         if self.phase != "play":
-            self.ticks += 1
+            self.contacts = []
             return
         if self.settings["autopilot"]:
             self._autopilot()
@@ -302,12 +311,10 @@ class PaddleGame(Game):
                 self.phase = "won"
                 self.say("All levels cleared!")
         self.contacts = [c for c in self.contacts if self.ticks - c.tick < 45]
-        self.ticks += 1
 
-    def _command(self, name: str, value: object) -> None:
+    def command(self, name: str, value: CommandValue) -> None:
         p = self.paddle
         if name.startswith("move_"):
-            update_holds(p.holds, name, value)
             if value:
                 p.target = None  # the keys take over from the mouse
         elif name == "target_x":
@@ -335,10 +342,10 @@ class PaddleGame(Game):
                 self._release(ball)
 
     def _move_paddle(self, dt: float) -> None:
-        p = self.paddle
-        if p.holds:
-            dx = ("move_right" in p.holds) - ("move_left" in p.holds)
-            dy = ("move_up" in p.holds) - ("move_down" in p.holds)
+        p, holds = self.paddle, self.holds
+        if holds:
+            dx = ("move_right" in holds) - ("move_left" in holds)
+            dy = ("move_up" in holds) - ("move_down" in holds)
             norm = math.hypot(dx, dy) or 1.0
             vx, vy = PADDLE_MAX_SPEED * dx / norm, PADDLE_MAX_SPEED * dy / norm
         elif p.target is not None:

@@ -27,11 +27,11 @@ BACKGROUND = (16, 20, 34)
 WALL = (120, 130, 160)
 BRICK_COLORS = {1: (90, 170, 230), 2: (240, 180, 70), 3: (230, 90, 90)}
 POWER_COLORS = {"multi": (120, 230, 120), "wide": (230, 230, 120), "sticky": (220, 120, 230)}
-BANNER_TICKS = 120
 
 
 class PaddleView(View):
     game: PaddleGame
+    banner_top = 0.4  # below the fourth row of bricks
 
     def __init__(self, game: PaddleGame) -> None:
         super().__init__(game)
@@ -85,7 +85,7 @@ class PaddleView(View):
                              (bx + r * math.cos(ball.angle), by - r * math.sin(ball.angle)), 2)
         if g.overlay:
             for c in g.contacts:
-                fade = 1.0 - (g.ticks - c.tick) / 45
+                fade = min(max(1.0 - (g.ticks - c.tick) / 45, 0.0), 1.0)
                 sx, sy = cam.to_screen(c.x, c.y)
                 n = 1.2 * px_per_m
                 w.arrow(surface, (sx, sy), (sx - c.nx * n, sy + c.ny * n),
@@ -94,10 +94,12 @@ class PaddleView(View):
                 w.arrow(surface, (sx, sy), (sx - c.nx * k, sy + c.ny * k),
                         (255, round(180 * fade), 60), 3, 8)
         self._hud(surface, hud_h)
-        if g.phase in ("over", "won"):
-            w.banner(surface, g.message + "   R: play again", 1.0)
-        else:
-            w.fading_banner(surface, g.message, g.ticks - g.message_tick, BANNER_TICKS)
+        if g.phase in ("over", "won"):  # the end screen stays up
+            w.banner(surface, g.message + "   R: play again", 1.0,
+                     top=round(self.banner_top * height))
+
+    def banner_visible(self) -> bool:
+        return self.game.phase == "play"
 
     def _hud(self, surface: pygame.Surface, hud_h: int) -> None:
         g = self.game
@@ -114,7 +116,7 @@ class PaddleView(View):
         if g.wide_ticks:
             parts.append(f"wide {g.wide_ticks / 60:.0f} s")
         w.text(surface, "   ".join(parts), (10, hud_h // 2), 18, anchor="midleft")
-        hint = "V: contact overlay   H: help" + ("   Space: launch" if len(free) < len(g.balls)
+        hint = "V: contact overlay" + ("   Space: launch" if len(free) < len(g.balls)
                                                   else "")
         w.text(surface, hint, (surface.get_width() - 10, hud_h // 2), 15, anchor="midright")
 

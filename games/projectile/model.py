@@ -18,13 +18,13 @@ from __future__ import annotations
 
 import math
 import random
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from typing import ClassVar
 
 import numpy as np
 
-from games.engine.commands import Command, CommandSpec, update_holds
-from games.engine.game import Game, Setting
+from games.engine.commands import CommandSpec, CommandValue
+from games.engine.game import Game, Setting, SettingSpec, Tone
 from physics.ode import FloatArray, locate_crossing
 from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, state
 
@@ -82,32 +82,35 @@ class ProjectileRange(Game):
         CommandSpec("speed", "value", "launch speed, m/s (mouse drag)", low=SPEED_RANGE[0],
                     high=SPEED_RANGE[1]),
     )
-    defaults: ClassVar[Mapping[str, Setting]] = {
-        "model": 1, "target_min_m": 80.0, "target_max_m": 200.0}
+    setting_specs = (
+        SettingSpec("model", 1, "the model at the start: 1 gravity, 2 + drag, 3 + wind, 4 + spin",
+                    low=1, high=4),
+        SettingSpec("target_min_m", 80.0, "nearest target distance, m", low=20.0, high=400.0),
+        SettingSpec("target_max_m", 200.0, "farthest target distance, m", low=20.0, high=400.0),
+    )
+    sounds: ClassVar[Mapping[str, Tone]] = {
+        "fire": Tone(180.0, 0.18, 0.5, noise=0.6, sweep=-400.0),
+        "land": Tone(90.0, 0.25, 0.6, noise=0.8),
+        "hit": Tone(660.0, 0.35, 0.4, sweep=600.0),
+    }
+    demo = ((0, "fire", None),)
 
-    def __init__(self, settings: dict[str, object] | None = None) -> None:
-        super().__init__(settings)
-        model = self.settings["model"]
-        lo, hi = self.settings["target_min_m"], self.settings["target_max_m"]
-        if not (isinstance(model, int) and 1 <= model <= 4):
-            raise ValueError(f"setting 'model' must be 1, 2, 3 or 4, got {model!r}")
-        assert isinstance(lo, float) and isinstance(hi, float)
-        if not (20.0 <= lo <= hi <= 400.0):
-            raise ValueError(f"target_min_m/target_max_m must satisfy 20 <= min <= max <= 400,"
-                             f" got {lo!r}, {hi!r}")
-        self.reset(0)
+    @classmethod
+    def check_setting_values(cls, values: Mapping[str, Setting]) -> None:
+        lo, hi = values["target_min_m"], values["target_max_m"]
+        assert isinstance(lo, float) and isinstance(hi, float)  # their specs say so
+        if lo > hi:
+            raise ValueError(f"setting 'target_min_m' ({lo!r}) must not exceed"
+                             f" 'target_max_m' ({hi!r})")
 
     # --- state -------------------------------------------------------------------
-    def reset(self, seed: int) -> None:
-        self.seed = seed
+    def setup(self, seed: int) -> None:
         self.rng = random.Random(seed)
-        self.level = int(self.settings["model"])
+        self.level = self.setting("model", int)
         self.angle_deg = 45.0
         self.speed_mps = 40.0
         self.azimuth_deg = 0.0
         self.tilt_deg = 0.0
-        self.holds: set[str] = set()
-        self.ticks = 0
         self.total_shots = 0
         self.shots = 0
         self.holes: list[int] = []
@@ -121,13 +124,10 @@ class ProjectileRange(Game):
         self._flight_t = 0.0
         self._apex = 0.0
         self._launch: dict[str, object] = {}
-        self.events = []
-        self.say("")
         self._new_target()
 
     def _new_target(self) -> None:
-        lo, hi = self.settings["target_min_m"], self.settings["target_max_m"]
-        assert isinstance(lo, float) and isinstance(hi, float)
+        lo, hi = self.setting("target_min_m", float), self.setting("target_max_m", float)
         self.target_m = round(self.rng.uniform(lo, hi), 1)
         self.wind_mps = round(self.rng.uniform(-10.0, 10.0) * 2) / 2
 
@@ -159,22 +159,16 @@ class ProjectileRange(Game):
         return (v * math.cos(el) * math.cos(az), v * math.cos(el) * math.sin(az), v * math.sin(el))
 
     # --- rules -------------------------------------------------------------------
-    def step(self, commands: Sequence[Command], dt: float) -> None:
-        self.events = []
-        for name, value in commands:
-            self._apply(name, value)
+    def advance(self, dt: float) -> None:
         for hold in sorted(self.holds):
             attr, rate = RATES[hold]
             lo, hi = LIMITS[attr]
             setattr(self, attr, min(max(getattr(self, attr) + rate * dt, lo), hi))
         if self._ball is not None:
             self._fly(dt)
-        self.ticks += 1
 
-    def _apply(self, name: str, value: object) -> None:
-        if name in RATES:
-            update_holds(self.holds, name, value)
-        elif name == "fire":
+    def command(self, name: str, value: CommandValue) -> None:
+        if name == "fire":
             if self._ball is None:
                 self._fire()
         elif name == "model":

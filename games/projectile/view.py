@@ -19,7 +19,6 @@ GRASS = (60, 130, 60)
 GRASS_DARK = (40, 95, 45)
 TARGET = (230, 80, 70)
 BALL = (250, 250, 250)
-BANNER_TICKS = 40  # about 2.8 s of game time
 
 
 class ProjectileView(View):
@@ -96,8 +95,6 @@ class ProjectileView(View):
             self.plot.draw(surface, pygame.Rect(inset.left, inset.bottom + 8, inset.width,
                                                 min(90, height // 8)))
         self._hud(surface, ground_px)
-        if g.message:
-            w.fading_banner(surface, g.message, g.ticks - g.message_tick, BANNER_TICKS)
 
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
                ball: tuple[float, float, float] | None, right: float) -> None:
@@ -160,8 +157,8 @@ class ProjectileView(View):
             wind_px = 6.0 * g.wind_mps
             w.arrow(surface, (cx - wind_px / 2, cy), (cx + wind_px / 2, cy), (230, 240, 255), 4)
             w.text(surface, f"wind {g.wind_mps:+.1f} m/s", (cx, cy + 10), 15, anchor="midtop")
-        w.text(surface, "H: help   drag the mouse to aim, release to fire",
-               (width - 12, height - 6), 14, anchor="bottomright")
+        w.text(surface, "drag the mouse to aim, release to fire",
+               (width - 100, height - 4), 14, anchor="bottomright")
 
     # --- mouse -------------------------------------------------------------------
     def mouse_commands(self, event: pygame.event.Event,

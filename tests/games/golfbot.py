@@ -85,9 +85,8 @@ class Bot:
             self.run(self.best_shot())
 
 
-def write(path: Path, session: Session, seed: int) -> None:
-    game = session.game
-    replay = rp.Replay("golf", seed, session.ticks, list(session.log), dict(game.settings))
+def write(path: Path, session: Session) -> None:
+    replay = session.to_replay(expect=False)
     result = rp.run(replay, lookup)
     replay.expect = rp.expect_from(result)
     path.write_text(replay.dumps(), encoding="utf-8")
@@ -102,7 +101,7 @@ def main() -> None:
     bot.play_hole()
     for _ in range(10):
         session.tick([])
-    write(out / "golf_hole1_holed.json", session, 0)
+    write(out / "golf_hole1_holed.json", session)
     # 2. hole 2 (the brook): a wedge into the water, the penalty stroke and the drop
     session = Session(Golf(), 0)
     bot = Bot(session)
@@ -118,7 +117,7 @@ def main() -> None:
             break
     for _ in range(20):
         session.tick([])
-    write(out / "golf_water_penalty.json", session, 0)
+    write(out / "golf_water_penalty.json", session)
 
 
 if __name__ == "__main__":

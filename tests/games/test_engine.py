@@ -213,8 +213,10 @@ def test_settings_are_checked() -> None:
         game_cls({"gravity": 1.0})
     with pytest.raises(ValueError, match="must be a int"):
         game_cls({"model": "two"})
-    with pytest.raises(ValueError, match="model"):
+    with pytest.raises(ValueError, match=r"'model' must be in \[1, 4\]"):
         game_cls({"model": 7})
+    with pytest.raises(ValueError, match="must not exceed"):
+        game_cls({"target_min_m": 300.0})
     assert isinstance(game_cls({"target_min_m": 90}), Game)
 
 
@@ -227,6 +229,6 @@ def test_assets_load_from_the_package() -> None:
     assert assets.font(18).get_linesize() > 10
     with pytest.raises(FileNotFoundError, match="no image"):
         assets.image("missing")
-    sounds = assets.Sounds()  # the dummy audio driver may or may not open: both are fine
+    sounds = assets.Sounds(GAMES["golf"][0].sounds)  # the dummy audio may or may not open
     sounds.play("fire")
     sounds.play("no such sound")

@@ -27,7 +27,7 @@ def test_golden_hole_played_to_the_cup() -> None:
 
 def test_golden_water_penalty_and_drop() -> None:
     replay = rp.load(REPLAYS / "golf_water_penalty.json", lookup)
-    game = Golf()
+    game = Golf.new()
     session = Session(game, replay.seed)
     by_tick = rp.commands_by_tick(replay)
     for tick in range(replay.ticks):
@@ -61,7 +61,7 @@ def test_accuracy_error_hooks_or_slices() -> None:
     """Hitting early (marker short of the sweet spot) slices right (-y); late hooks left."""
     lateral = {}
     for name, ticks in (("early", 2), ("centre", 6), ("late", 10)):
-        game = Golf()
+        game = Golf.new()
         session = Session(game, 0)
         _swing(session, 20, ticks)
         _settle(session)
@@ -71,7 +71,7 @@ def test_accuracy_error_hooks_or_slices() -> None:
 
 
 def test_meter_running_out_cancels_the_swing() -> None:
-    game = Golf()
+    game = Golf.new()
     session = Session(game, 0)
     session.tick([("swing", None)])
     for _ in range(45):
@@ -80,7 +80,7 @@ def test_meter_running_out_cancels_the_swing() -> None:
 
 
 def test_club_selection_stays_in_the_bag() -> None:
-    game = Golf()
+    game = Golf.new()
     session = Session(game, 0)
     for _ in range(20):
         session.tick([("club_next", None)])
@@ -91,7 +91,7 @@ def test_club_selection_stays_in_the_bag() -> None:
 
 
 def test_out_of_bounds_costs_a_stroke_and_replays_from_the_spot() -> None:
-    game = Golf()
+    game = Golf.new()
     session = Session(game, 0)
     session.tick([("aim", 60.0)])
     _swing(session, 20)
@@ -101,7 +101,7 @@ def test_out_of_bounds_costs_a_stroke_and_replays_from_the_spot() -> None:
 
 
 def test_suggested_club_reaches_and_putter_on_the_green() -> None:
-    game = Golf()
+    game = Golf.new()
     assert game.expected_carry(game.club) >= game.distance_to_pin or game.club == "driver"
     game._place(330.0, 1.0)
     assert game.lie == "green" and game.club == "putter"
@@ -116,7 +116,7 @@ def test_suggested_club_reaches_and_putter_on_the_green() -> None:
        st.integers(2, 10))
 def test_ball_never_ends_a_tick_under_the_ground(power: int, club: str, aim: float,
                                                  accuracy: int) -> None:
-    game = Golf()
+    game = Golf.new()
     session = Session(game, 0)
     steps = CLUB_ORDER.index(club) - CLUB_ORDER.index(game.club)
     session.tick([("club_prev" if steps > 0 else "club_next", None)] * abs(steps)
@@ -134,7 +134,7 @@ def test_ball_never_ends_a_tick_under_the_ground(power: int, club: str, aim: flo
 
 def test_bot_finishes_the_brook_in_few_strokes() -> None:
     """The game can be won: a bot that tries shots reaches the cup on the par 3."""
-    session = Session(Golf(), 0)
+    session = Session(Golf.new(), 0)
     bot = Bot(session)
     bot.play_hole()
     session.tick([("swing", None)])
@@ -171,7 +171,7 @@ def test_course_file_and_errors() -> None:
 
 
 def test_round_ends_with_a_scorecard_summary() -> None:
-    game = Golf()
+    game = Golf.new()
     session = Session(game, 0)
     game.scores = [4, 3]
     game.hole_index = 2
@@ -186,7 +186,7 @@ def test_round_ends_with_a_scorecard_summary() -> None:
 @pytest.mark.parametrize("aim", [-12.0, 0.0, 17.0])
 def test_a_pure_shot_flies_straight_along_its_aim(aim: float) -> None:
     """Backspin turns with the aim: a centred swing does not curve, whatever the direction."""
-    game = Golf()
+    game = Golf.new()
     session = Session(game, 0)
     session.tick([("aim", aim)])
     game.wind = (0.0, 0.0)

@@ -63,7 +63,7 @@ def test_classic_p3() -> None:
 
 
 def _lone_ball(x: float, y: float, vx: float, vy: float, spin: float = 0.0) -> PaddleGame:
-    game = PaddleGame()
+    game = PaddleGame.new()
     for brick in game.bricks:  # clear the bricks out of the way
         if brick.shape is not None:
             game.space.remove(brick.shape)
@@ -111,7 +111,7 @@ def test_sideways_paddle_gives_spin_and_english() -> None:
     _run_until(still, "paddle")
     moving = _lone_ball(8.0, 1.6, 0.0, -9.0)
     moving.paddle.x = 7.8
-    moving.paddle.holds.add("move_right")
+    moving.holds.add("move_right")
     _run_until(moving, "paddle")
     assert still.balls[0].spin == 0.0 and still.balls[0].vx == pytest.approx(0.0, abs=1e-12)
     assert moving.balls[0].vx > 0.5  # dragged along by friction
@@ -168,7 +168,7 @@ def _inside_a_brick(game: PaddleGame, ball: Ball) -> bool:
 @given(st.floats(1.0, 300.0), st.floats(0.0, 2 * math.pi))
 def test_no_tunnelling_at_any_speed(speed: float, angle: float) -> None:
     """Swept contact: whatever the speed, a ball never ends a tick inside a wall or a brick."""
-    game = PaddleGame()
+    game = PaddleGame.new()
     game.balls = [Ball(8.0, 5.0, speed * math.cos(angle), speed * math.sin(angle))]
     for _ in range(120):
         game.step([], game.dt)
@@ -183,7 +183,7 @@ def test_no_tunnelling_at_any_speed(speed: float, angle: float) -> None:
 
 
 def test_balls_never_leave_the_arena_in_a_long_monkey_run() -> None:
-    game = PaddleGame()
+    game = PaddleGame.new()
     session = Session(game, 5)
     rng = random.Random(5)
     names = ["move_left", "move_right", "move_up", "move_down"]
@@ -213,7 +213,7 @@ def test_golden_level_cleared_and_game_lost() -> None:
 
 
 def test_power_ups() -> None:
-    game = PaddleGame()
+    game = PaddleGame.new()
     game.balls = [Ball(8.0, 5.0, 3.0, 4.0)]
     game._power_up("multi")
     assert len(game.balls) == 3

@@ -1,0 +1,42 @@
+"""Writing files so that a failure never leaves half a file: a temporary file in the same
+folder, flushed to disk, then renamed over the target (an atomic step on one file system)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+
+def write_with(path: str | Path, write: Callable[[str], None], suffix: str = "") -> None:
+    """Call ``write(temporary_path)`` and rename the result to ``path``; on any failure the
+    temporary file is removed and ``path`` keeps what it held before."""
+    target = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=suffix or ".tmp",
+                               dir=target.parent if str(target.parent) else ".")
+    os.close(fd)
+    try:
+        write(tmp)
+        with open(tmp, "rb+") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_text(path: str | Path, text: str) -> None:
+    """Write ``text`` (UTF-8) to ``path`` atomically."""
+    def write(tmp: str) -> None:
+        Path(tmp).write_text(text, encoding="utf-8")
+
+    write_with(path, write)
+
+
+def save_image(surface: object, path: str | Path) -> None:
+    """``pygame.image.save`` to ``path`` atomically (the format from the path's suffix)."""
+    import pygame
+
+    assert isinstance(surface, pygame.Surface)
+    write_with(path, lambda tmp: pygame.image.save(surface, tmp), Path(path).suffix)

@@ -1,0 +1,31 @@
+"""One whole frame of a game: its view, then what the window draws over every game
+(the banner of :meth:`Game.say` and the help hint), the same live and in replays."""
+
+from __future__ import annotations
+
+import pygame
+
+from . import widgets as w
+from .game import View
+
+BANNER_S = 3.0
+"""Seconds of game time a banner stays up (it fades over its last third)."""
+HELP_HINT = "F1/H: help"
+
+
+def banner_fade(age_s: float) -> float:
+    """Opacity in [0, 1] of a banner said ``age_s`` seconds ago (0 once it has gone)."""
+    if not 0.0 <= age_s < BANNER_S:
+        return 0.0
+    return min(1.0, 3.0 * (1.0 - age_s / BANNER_S))
+
+
+def draw_frame(view: View, surface: pygame.Surface, alpha: float = 1.0) -> None:
+    """Draw ``view``'s game state, then the banner and the help hint on top."""
+    view.draw(surface, alpha)
+    game = view.game
+    if game.message and view.banner_visible():
+        fade = banner_fade((game.ticks - game.message_tick) * game.dt)
+        w.banner(surface, game.message, fade, top=round(view.banner_top * surface.get_height()))
+    w.text(surface, HELP_HINT, (surface.get_width() - 8, surface.get_height() - 4),
+           w.scaled(14, surface), (215, 220, 230), "bottomright")

@@ -1,0 +1,149 @@
+"""The game contract the engine enforces: its tick, typed settings, declared keys, sounds,
+demos and categories, and the command line that sets and lists them."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from games.cli import main
+from games.engine import replay as rp
+from games.engine.commands import RESERVED_KEYS, RESTART
+from games.engine.loop import Session
+from games.engine.settings import SettingSpec
+from games.registry import GAMES, lookup
+
+from .conftest import GOLDEN
+from .test_engine import _random_command
+
+
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_the_engine_counts_every_tick(name: str) -> None:
+    game_cls, _ = GAMES[name]
+    session = Session(game_cls(), 2)
+    for _ in range(37):
+        session.tick([])
+    assert session.game.ticks == 37 == session.ticks
+    session.tick([(RESTART.name, None)])
+    assert session.game.ticks == 1
+
+
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_no_game_binds_a_reserved_key(name: str) -> None:
+    game_cls, _ = GAMES[name]
+    bound = {k for s in game_cls.commands for k in (*s.keys, *(k for k, _ in s.key_values))}
+    assert not bound & set(RESERVED_KEYS), f"{name} binds {bound & set(RESERVED_KEYS)}"
+
+
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_every_event_a_game_reports_has_its_sound(name: str) -> None:
+    """Run the golden replays and random play, and hear every event that happened."""
+    game_cls, _ = GAMES[name]
+    heard: set[str] = set()
+    for path in GOLDEN:
+        replay = rp.load(path, lookup)
+        if replay.game != name:
+            continue
+        session = Session(game_cls(replay.settings), replay.seed)
+        by_tick = rp.commands_by_tick(replay)
+        for tick in range(replay.ticks):
+            session.tick(by_tick.get(tick, []))
+            heard.update(session.game.events)
+    session = Session(game_cls(), 5)
+    rng = random.Random(5)
+    for _ in range(4000):
+        commands = [_random_command(rng, rng.choice(game_cls.commands))] if rng.random() < 0.2 \
+            else []
+        session.tick(commands)
+        heard.update(session.game.events)
+    assert heard, "no events at all"
+    assert heard <= set(game_cls.sounds), f"silent events: {heard - set(game_cls.sounds)}"
+
+
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_demo_commands_are_valid_and_the_game_declares_its_place(name: str) -> None:
+    game_cls, _ = GAMES[name]
+    assert game_cls.category in ("Games", "Book programs")
+    assert 0 < game_cls.demo_ticks <= 600
+    for tick, command, value in game_cls.demo:
+        spec = game_cls.spec(command)
+        assert spec is not None and spec.check(value) == value
+        assert 0 <= tick < game_cls.demo_ticks
+
+
+def test_setting_specs_check_and_parse() -> None:
+    spec = SettingSpec("speed", 2.0, "m/s", low=0.0, high=10.0)
+    assert spec.check(3) == 3.0 and isinstance(spec.check(3), float)
+    assert spec.parse("4.5") == 4.5
+    for bad in (11.0, -1, True, "3", float("nan"), 10**400):
+        with pytest.raises(ValueError, match="'speed'"):
+            spec.check(bad)
+    with pytest.raises(ValueError, match="must be a number"):
+        spec.parse("fast")
+    flag = SettingSpec("autopilot", False, "")
+    assert flag.parse("yes") is True and flag.parse("OFF") is False
+    with pytest.raises(ValueError, match="true or false"):
+        flag.parse("maybe")
+    pick = SettingSpec("course", "a", "", choices=("a", "b"))
+    assert pick.parse("b") == "b"
+    with pytest.raises(ValueError, match="one of a, b"):
+        pick.parse("c")
+    with pytest.raises(ValueError):
+        SettingSpec("bad", 20.0, "", low=0.0, high=10.0)  # a default out of its own range
+    long = "x" * 10_000
+    with pytest.raises(ValueError) as err:
+        pick.check(long)
+    assert len(str(err.value)) < 200
+
+
+def test_paddle_classic_settings_are_bounded() -> None:
+    game_cls, _ = GAMES["paddle-classic"]
+    for bad in ({"vx": 1e400}, {"vx": 1e6}, {"paddle": 500.0}):
+        with pytest.raises(ValueError):
+            game_cls.check_settings(bad)
+
+
+def test_session_to_replay_round_trips() -> None:
+    game_cls, _ = GAMES["projectile"]
+    session = Session(game_cls({"model": 2}), 9)
+    session.tick([("aim_up", True)])
+    for _ in range(5):
+        session.tick([])
+    session.tick([("aim_up", False), ("fire", None)])
+    for _ in range(40):
+        session.tick([])
+    replay = rp.parse(session.to_replay().dumps(), lookup)
+    assert replay.settings["model"] == 2 and replay.seed == 9 and replay.ticks == 47
+    assert replay.expect is not None
+    assert rp.first_mismatch(replay.expect, rp.run(replay, lookup)) is None
+
+
+def test_info_and_list_verbose_print_settings_and_commands(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["info", "projectile"]) == 0
+    out = capsys.readouterr().out
+    assert "target_min_m: nearest target distance, m [float, in [20, 400]; default 80.0]" in out
+    assert "model (value integer in [1, 4]; 1/2/3/4)" in out
+    assert main(["list", "--verbose"]) == 0
+    out = capsys.readouterr().out
+    for name, (game_cls, _) in GAMES.items():
+        assert f"{name}\t{game_cls.description}" in out
+    assert "course: a course file in assets/courses [str, one of meadow; default meadow]" in out
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--set", "model=9"], "'model' must be in [1, 4]"),
+    (["--set", "model"], "expected KEY=VALUE"),
+    (["--set", "gravity=1"], "unknown setting 'gravity'"),
+    (["--set", "target_min_m=lots"], "must be a number"),
+    (["--set", "target_min_m=1e999"], "must be finite"),
+    (["--set", "target_min_m=300"], "must not exceed"),
+])
+def test_bad_set_is_one_line_and_exit_2(args: list[str], message: str,
+                                        capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exit_:
+        main(["play", "projectile", *args])
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]
