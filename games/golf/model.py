@@ -24,12 +24,13 @@ from functools import partial
 from typing import ClassVar
 
 import numpy as np
-import pymunk
 
 from games.engine.assets import data_names
 from games.engine.commands import CommandSpec, CommandValue
+from games.engine.contact import Surfaces
 from games.engine.game import Game, SettingSpec, Tone
 from physics import golf
+from physics.ode import FloatArray
 from physics.projectile import VX, VY, VZ, Projectile, X, Y, Z, fly
 
 from .course import Course, Hole, load_course
@@ -50,6 +51,13 @@ ACCURACY_TIME = 0.6
 ACCURACY_RANGE = 0.25
 TILT_PER_ACCURACY = 120.0
 """deg of spin-axis tilt per unit of accuracy error (0.25 off: 30 deg)."""
+SHARP_KINK = 0.2
+"""A profile vertex where dz/dx changes by more than this is sharp: a rolling ball meets the
+new slope as a bounce (a face) or leaves the ground (a drop) there. Gentler vertices are
+rolled over with the slope at the start of each 0.01 s sub-step (an error of at most 0.2 x
+the sub-step's overshoot)."""
+WEDGE_SPEED = 0.02
+"""m/s: a rolling ball left slower than this by a face it met stays at rest against it."""
 AIM_RATE = 20.0
 """deg/s while aim_left/aim_right is held."""
 
@@ -125,9 +133,9 @@ class Golf(Game):
         self.strokes = 0
         self.trails: list[list[tuple[float, float, float]]] = []
         self.trail: list[tuple[float, float, float]] = []
-        self.space = pymunk.Space()
-        for (x0, z0), (x1, z1) in zip(hole.profile, hole.profile[1:], strict=False):
-            self.space.add(pymunk.Segment(self.space.static_body, (x0, z0), (x1, z1), 0.0))
+        self._vertex_cache: dict[tuple[int, bool], list[tuple[int, float]]] = {}
+        self.ground = Surfaces()
+        self.ground.polyline(hole.profile, "ground")
         self.wind = hole.wind
         self._place(0.0, 0.0)
         self.say(f"{hole.name}: par {hole.par}, {hole.length_m:.0f} m")
@@ -271,10 +279,8 @@ class Golf(Game):
         self._begin_shot()
         speed = max(self.power, 0.01) * PUTT_MAX_SPEED
         a = math.radians(self.aim_deg)
-        self.rolling = golf.Roll(float(self.ball[0]), float(self.ball[1]),
-                                 speed * math.cos(a), speed * math.sin(a))
-        self.roll_t = 0.0
-        self.phase = "roll"
+        self._start_roll(float(self.ball[0]), float(self.ball[1]), speed * math.cos(a),
+                         speed * math.sin(a))
         self.last_shot = {"club": "Putter", "power": self.power, "ball_speed_mps": speed}
 
     def _set_spin(self, omega: float, axis: tuple[float, float, float]) -> None:
@@ -287,23 +293,17 @@ class Golf(Game):
         q0 = self.q
         q1 = ball.step(self.flight_t, q0, dt)
         self.flight_t += dt
-        hit = self.space.segment_query_first((float(q0[X]), float(q0[Z])),
-                                             (float(q1[X]), float(q1[Z])),
-                                             golf.BALL_RADIUS, pymunk.ShapeFilter())
+        hit = self.ground.sweep((float(q0[X]), float(q0[Z])), (float(q1[X]), float(q1[Z])),
+                                golf.BALL_RADIUS, (float(q1[VX]), float(q1[VZ])))
         if hit is None and q1[Z] < self.hole.height(float(q1[X])):
             # belt and braces: never let the ball end a tick under the ground
-            hit_alpha, normal = 1.0, (0.0, 0.0, 1.0)
+            hit_alpha, normal = 1.0, self._ground_normal(float(q1[X]))
         elif hit is not None:
-            nx, nz = hit.normal
-            if nz < 0.0:
-                nx, nz = -nx, -nz
-            hit_alpha, normal = hit.alpha, (nx, 0.0, nz)
+            hit_alpha, normal = hit.alpha, (hit.normal[0], 0.0, hit.normal[1])
         else:
-            hit_alpha = -1.0
-            normal = (0.0, 0.0, 1.0)
-        moving_in = hit_alpha >= 0.0 and (q1[VX] * normal[0] + q1[VZ] * normal[2]) < 0.0
+            hit_alpha, normal = -1.0, (0.0, 0.0, 1.0)
         self.prev_q = q0
-        if not moving_in:
+        if hit_alpha < 0.0:
             self.q = q1
             self.apex = max(self.apex, float(q1[Z]))
             self.trail.append((float(q1[X]), float(q1[Y]), float(q1[Z])))
@@ -312,8 +312,19 @@ class Golf(Game):
                 self._penalty("out_of_bounds")
             return
         q = q0 + hit_alpha * (q1 - q0)
-        x, y = float(q[X]), float(q[Y])
         self.q = q
+        self._touch_down(q, (float(q0[X]), float(q0[Y])), normal)
+
+    def _ground_normal(self, x: float) -> tuple[float, float, float]:
+        """The profile's upward unit normal at ``x`` (in the x-z plane)."""
+        slope = self.hole.gradient_x(x)
+        k = 1.0 / math.sqrt(1.0 + slope * slope)
+        return (-slope * k, 0.0, k)
+
+    def _touch_down(self, q: FloatArray, start: tuple[float, float],
+                    normal: tuple[float, float, float]) -> None:
+        """The flying ball meets the ground at ``q`` (having left ``start`` this tick)."""
+        x, y = float(q[X]), float(q[Y])
         self.trail.append((x, y, self.hole.height(x)))
         if self.first_bounce is None:
             self.first_bounce = (x, y)
@@ -327,8 +338,7 @@ class Golf(Game):
             self._penalty("water")
             return
         speed_xy = math.hypot(float(q[VX]), float(q[VY]))
-        if ground_name == "green" and golf.captured((float(q0[X]), float(q0[Y])), (x, y),
-                                                    speed_xy, self.hole.pin):
+        if ground_name == "green" and golf.captured(start, (x, y), speed_xy, self.hole.pin):
             self._holed()
             return
         result = golf.bounce(q[[VX, VY, VZ]], golf.true_spin(self.omega, self.spin_axis),
@@ -336,20 +346,33 @@ class Golf(Game):
         v = result.velocity
         self.events.append("bounce")
         if float(v @ np.array(normal)) < golf.ROLL_FROM_BOUNCE:
-            self.rolling = golf.Roll(x, y, float(v[0]), float(v[1]))
-            self.roll_t = 0.0
-            self.phase = "roll"
+            self._start_roll(x, y, float(v[0]), float(v[1]))
             return
         axis, omega = golf.book_axis(result.spin)
         self._set_spin(omega, axis)
-        z = self.hole.height(x) + golf.BALL_RADIUS + 1e-3
+        # off the ground again: the old vertical lift, and out along the normal where a steep
+        # face would leave the ball's centre closer than its radius
+        x, z = self.ground.push_out((x, self.hole.height(x) + golf.BALL_RADIUS + 1e-3),
+                                    golf.BALL_RADIUS)
         self.q = np.array([v[0], x, v[1], y, v[2], z])
+
+    def _start_roll(self, x: float, y: float, vx: float, vy: float) -> None:
+        self.rolling = golf.Roll(x, y, vx, vy)
+        self.roll_t = 0.0
+        self.phase = "roll"
 
     def _roll(self, h: float) -> None:
         before = self.rolling
         ground_name = self.hole.ground_at(before.x, before.y)
-        after = golf.roll_step(before, golf.GROUNDS[ground_name], h,
-                               self.hole.slope_at(before.x, before.y, ground_name))
+        ground = golf.GROUNDS[ground_name]
+        after = golf.roll_step(before, ground, h, self.hole.slope_at(before.x, before.y,
+                                                                     ground_name))
+        kink = self._sharp_vertex(before.x, after.x)
+        if kink is not None:
+            met = self._at_sharp_vertex(before, after, kink, ground, h)
+            if met is None:
+                return  # the ball left the ground
+            after = met
         self.roll_t += h
         self.rolling = after
         self.trail.append((after.x, after.y, self.hole.height(after.x)))
@@ -366,6 +389,111 @@ class Golf(Game):
             return
         if after.stopped or self.roll_t > MAX_ROLL_S:
             self._rest(after.x, after.y)
+
+    def _sharp_vertices(self, forward: bool) -> list[tuple[int, float]]:
+        """The sharp profile vertices in the order a ball rolling toward +x (``forward``) or
+        -x meets them: ``(j, x)`` with the x of the ball's centre when it meets vertex j.
+
+        A ball of radius R rolling into a face that rises by an angle d (a concave
+        corner) touches it before its contact point reaches the vertex, when that
+        point is ``R*tan(d/2)`` short of it (R for a vertical wall); over a drop
+        (a convex corner) it leaves at the vertex itself.
+        """
+        key = (self.hole_index, forward)
+        if key not in self._vertex_cache:
+            profile, sign = self.hole.profile, 1.0 if forward else -1.0
+            found = []
+            for j in range(1, len(profile) - 1):
+                old, new = self._slope_after(j, not forward), self._slope_after(j, forward)
+                if abs(new - old) <= SHARP_KINK:
+                    continue
+                xv = profile[j][0]
+                if (new - old) * sign > 0.0:  # a face
+                    turn = min(abs(math.atan(new) - math.atan(old)), math.radians(170.0))
+                    reach = abs(profile[j][0] - profile[j - 1 if forward else j + 1][0])
+                    off = min(golf.BALL_RADIUS * math.tan(turn / 2.0)
+                              * math.cos(math.atan(old)), 0.5 * reach)
+                    xv -= sign * off
+                found.append((j, xv))
+            self._vertex_cache[key] = found if forward else found[::-1]
+        return self._vertex_cache[key]
+
+    def _sharp_vertex(self, x0: float, x1: float) -> tuple[int, float] | None:
+        """The first sharp vertex (index, meeting x) a roll from ``x0`` to ``x1`` reaches."""
+        if x1 == x0:
+            return None
+        forward = x1 > x0
+        for j, xe in self._sharp_vertices(forward):
+            if (x0 <= xe <= x1) if forward else (x1 <= xe <= x0):
+                return j, xe
+        return None
+
+    def _slope_after(self, j: int, forward: bool) -> float:
+        """dz/dx of the profile segment after (``forward``) or before vertex ``j``."""
+        (xa, za), (xb, zb) = ((self.hole.profile[j], self.hole.profile[j + 1]) if forward else
+                              (self.hole.profile[j - 1], self.hole.profile[j]))
+        return (zb - za) / (xb - xa)
+
+    def _at_sharp_vertex(self, before: golf.Roll, after: golf.Roll, vertex: tuple[int, float],
+                         ground: golf.Ground, h: float) -> golf.Roll | None:
+        """A rolling ball reaches a sharp vertex: it bounces off a face that rises more
+        steeply, or leaves the ground where the slope falls away.
+
+        The roll stops where the ball meets the vertex (the step's time scaled by
+        the distance); its velocity along the old segment then meets the new one:
+        a bounce with the ground's restitution and friction (physics/golf.py). A
+        ball that comes away faster than ROLL_FROM_BOUNCE flies; else it rolls on
+        along the new segment, or back along the old one if the face turned it
+        back, with what the bounce left it; one slower than WEDGE_SPEED stays
+        against the face. Over a drop it flies off the edge with its velocity and
+        rolling spin.
+        """
+        j, xe = vertex
+        forward = after.x > before.x
+        sign = 1.0 if forward else -1.0
+        xv, zv = self.hole.profile[j]
+        frac = (xe - before.x) / (after.x - before.x)
+        y = before.y + (after.y - before.y) * frac
+        t = h * frac
+        vx = before.vx + (after.vx - before.vx) * frac
+        vy = before.vy + (after.vy - before.vy) * frac
+        old, new = self._slope_after(j, not forward), self._slope_after(j, forward)
+        vz = vx * old
+        ze = zv + (xe - xv) * old
+        self.trail.append((xe, y, ze))
+        spin = np.array([-vy, vx, 0.0]) / golf.BALL_RADIUS  # rolling: (z x v)/R
+        if (new - old) * sign <= 0.0:  # the ground falls away faster than the ball's path
+            self._take_off(xe, y, ze, (vx, vy, vz), spin)
+            return None
+        k = 1.0 / math.sqrt(1.0 + new * new)
+        normal = (-new * k, 0.0, k)
+        result = golf.bounce((vx, vy, vz), spin, normal, ground)
+        v = result.velocity
+        self.events.append("bounce")
+        if float(v @ np.array(normal)) >= golf.ROLL_FROM_BOUNCE:
+            self._take_off(xe, y, ze, (float(v[0]), float(v[1]), float(v[2])), result.spin)
+            return None
+        onward = float(v[0]) * sign > 0.0
+        rolled = golf.Roll(xv + sign * 1e-6 if onward else xe, y, float(v[0]), float(v[1]))
+        rest = h - t
+        if rolled.speed < WEDGE_SPEED:
+            return golf.Roll(rolled.x, y, 0.0, 0.0, True)
+        if rest <= 0.0:
+            return rolled
+        nxt = golf.roll_step(rolled, ground, rest, self.hole.slope_at(rolled.x, y))
+        if self._sharp_vertex(rolled.x, nxt.x) is not None:
+            return rolled  # another sharp vertex within the same sub-step: wait for the next
+        return nxt
+
+    def _take_off(self, x: float, y: float, z: float, v: tuple[float, float, float],
+                  spin: FloatArray) -> None:
+        """The ball leaves the ground at (x, y, z) with velocity ``v`` and spin ``spin``."""
+        axis, omega = golf.book_axis(spin)
+        self._set_spin(omega, axis)
+        x, z = self.ground.push_out((x, z + golf.BALL_RADIUS + 1e-3), golf.BALL_RADIUS)
+        self.q = np.array([v[0], x, v[1], y, v[2], z])
+        self.prev_q = self.q.copy()
+        self.phase = "flight"
 
     # --- endings -----------------------------------------------------------------------
     def _shot_done(self, x: float, y: float) -> None:

@@ -34,6 +34,7 @@ import pymunk
 
 from games.engine.assets import asset_dir, data_names
 from games.engine.commands import CommandSpec, CommandValue
+from games.engine.contact import SKIN, Hit, Surfaces, move, touching
 from games.engine.game import Game, SettingSpec, Tone
 from physics.collision import SOLID_SPHERE, Body, contact_impulse
 
@@ -69,7 +70,6 @@ SURFACES = {  # (restitution, friction): game-tuning values
     "ball": (0.95, 0.1),
 }
 POWER_UPS = {"M": "multi", "W": "wide", "S": "sticky"}
-BALL_FILTER = pymunk.ShapeFilter(group=1)
 PHASES = ("play", "over", "won")
 
 
@@ -211,14 +211,11 @@ class PaddleGame(Game):
 
     def _start_level(self) -> None:
         level = self.levels[self.level_index]
-        self.space = pymunk.Space()
-        s = self.space.static_body
+        self.surfaces = Surfaces()
         # the side walls run on below the floor line, so a ball on its way out stays inside
         for a, b in (((0, -1.0), (0, HEIGHT)), ((0, HEIGHT), (WIDTH, HEIGHT)),
                      ((WIDTH, HEIGHT), (WIDTH, -1.0))):
-            wall = pymunk.Segment(s, a, b, 0.0)
-            wall.collision_type = 1
-            self.space.add(wall)
+            self.surfaces.segment(a, b, "wall")
         self.bricks: list[Brick] = []
         left = (WIDTH - 13 * BRICK_PITCH_X) / 2 + BRICK_PITCH_X / 2
         for row, line in enumerate(level.rows):
@@ -227,25 +224,15 @@ class PaddleGame(Game):
                     continue
                 x, y = left + col * BRICK_PITCH_X, BRICK_TOP - row * BRICK_PITCH_Y
                 hp = int(ch) if ch.isdigit() else 1
-                shape = pymunk.Poly(s, [(x - BRICK_W / 2, y - BRICK_H / 2),
-                                        (x + BRICK_W / 2, y - BRICK_H / 2),
-                                        (x + BRICK_W / 2, y + BRICK_H / 2),
-                                        (x - BRICK_W / 2, y + BRICK_H / 2)])
-                shape.collision_type = 2
-                self.space.add(shape)
+                shape = self.surfaces.box((x, y), (BRICK_W, BRICK_H), "brick")
                 self.bricks.append(Brick(x, y, hp, POWER_UPS.get(ch), shape))
         self.paddle = Paddle()
         self.holds.clear()
         self.paddle_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-        self.paddle_shape = pymunk.Poly.create_box(self.paddle_body,
-                                                   (PADDLE_WIDTH, PADDLE_HEIGHT))
-        self.paddle_shape.collision_type = 3
+        self.paddle_shape = self.surfaces.add(
+            pymunk.Poly.create_box(self.paddle_body, (PADDLE_WIDTH, PADDLE_HEIGHT)), "paddle")
         self._shape_width = PADDLE_WIDTH
-        self.space.add(self.paddle_body, self.paddle_shape)
         self._sync_paddle()
-        # a circle outside the space, moved onto a ball to ask pymunk what it touches
-        self._probe_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)  # shapes hold it weakly
-        self._probe = pymunk.Circle(self._probe_body, BALL_RADIUS)
         self.capsules: list[Capsule] = []
         self.wide_ticks = 0
         self.sticky = 0
@@ -263,13 +250,12 @@ class PaddleGame(Game):
         """Move the pymunk paddle to the model's, resizing it if its width changed."""
         p = self.paddle
         if p.width != self._shape_width:
-            self.space.remove(self.paddle_shape)
-            self.paddle_shape = pymunk.Poly.create_box(self.paddle_body, (p.width, PADDLE_HEIGHT))
-            self.paddle_shape.collision_type = 3
+            self.surfaces.remove(self.paddle_shape)
+            self.paddle_shape = self.surfaces.add(
+                pymunk.Poly.create_box(self.paddle_body, (p.width, PADDLE_HEIGHT)), "paddle")
             self._shape_width = p.width
-            self.space.add(self.paddle_shape)
         self.paddle_body.position = (p.x, p.y)
-        self.space.reindex_shapes_for_body(self.paddle_body)
+        self.surfaces.space.reindex_shapes_for_body(self.paddle_body)
 
     # --- the tick ----------------------------------------------------------------------
     def advance(self, dt: float) -> None:
@@ -389,61 +375,45 @@ class PaddleGame(Game):
 
     # --- collisions --------------------------------------------------------------------
     def _move_ball(self, ball: Ball, dt: float) -> None:
-        remaining = dt
-        for _ in range(6):
-            end = (ball.x + ball.vx * remaining, ball.y + ball.vy * remaining)
-            hit = self.space.segment_query_first((ball.x, ball.y), end, BALL_RADIUS, BALL_FILTER)
-            if hit is None or (hit.alpha == 0.0
-                               and ball.vx * hit.normal.x + ball.vy * hit.normal.y >= 0.0):
-                ball.x, ball.y = end
-                return
-            ball.x += (end[0] - ball.x) * hit.alpha
-            ball.y += (end[1] - ball.y) * hit.alpha
-            nx, ny = hit.normal.x, hit.normal.y  # out of the surface, toward the ball
-            self._resolve(ball, hit.shape, (-nx, -ny))
-            ball.x += nx * 1e-4
-            ball.y += ny * 1e-4
-            remaining *= 1.0 - hit.alpha
-            if ball.stuck is not None or remaining <= 0.0:
-                return
+        def respond(hit: Hit) -> tuple[float, float] | None:
+            ball.x, ball.y = hit.center
+            self._resolve(ball, hit.shape, (-hit.normal[0], -hit.normal[1]))
+            return None if ball.stuck is not None else (ball.vx, ball.vy)
 
-    def _touching(self, space: pymunk.Space, x: float, y: float) -> list[pymunk.ShapeQueryInfo]:
-        """What a ball-sized circle at (x, y) overlaps in ``space`` (normals point away from it)."""
-        self._probe_body.position = (x, y)
-        self._probe.cache_bb()
-        return [i for i in space.shape_query(self._probe) if i.contact_point_set.points]
+        (ball.x, ball.y), (ball.vx, ball.vy) = move(
+            self.surfaces, (ball.x, ball.y), (ball.vx, ball.vy), dt, BALL_RADIUS, respond)
 
     def _paddle_overlap(self, ball: Ball) -> None:
-        info = next((i for i in self._touching(self.space, ball.x, ball.y)
-                     if i.shape is self.paddle_shape), None)
-        if info is None:
+        touch = next((t for t in self.surfaces.touching((ball.x, ball.y), BALL_RADIUS)
+                      if t.shape is self.paddle_shape), None)
+        if touch is None:
             return
-        contacts = info.contact_point_set
-        depth = -min(p.distance for p in contacts.points)
-        n = contacts.normal  # from the ball toward the paddle
-        ball.x -= n.x * (depth + 1e-4)
-        ball.y -= n.y * (depth + 1e-4)
-        self._resolve(ball, self.paddle_shape, (n.x, n.y))
+        (nx, ny), depth = touch.normal, touch.depth
+        ball.x += nx * (depth + SKIN)
+        ball.y += ny * (depth + SKIN)
+        self._resolve(ball, self.paddle_shape, (-nx, -ny))
         self._depenetrate(ball)
 
     def _depenetrate(self, ball: Ball) -> None:
         """Push a ball that a correction moved into a wall or brick back out of it.
 
-        A ball squeezed between the paddle and a wall is lifted over the paddle.
+        A ball squeezed between the paddle and a wall or brick (touching both at
+        once, or each in turn as one pushes it into the other) is lifted over the paddle.
         """
+        paddle = other = False
         for _ in range(4):
-            infos = self._touching(self.space, ball.x, ball.y)
-            if not infos:
+            touches = self.surfaces.touching((ball.x, ball.y), BALL_RADIUS)
+            if not touches:
                 return
-            if len(infos) > 1 and any(i.shape is self.paddle_shape for i in infos):
+            paddle |= any(t.shape is self.paddle_shape for t in touches)
+            other |= any(t.shape is not self.paddle_shape for t in touches)
+            if paddle and other:
                 ball.y = self.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS + 1e-3
                 ball.x = min(max(ball.x, BALL_RADIUS + 1e-3), WIDTH - BALL_RADIUS - 1e-3)
                 continue
-            for info in infos:
-                depth = -min(p.distance for p in info.contact_point_set.points)
-                n = info.contact_point_set.normal
-                ball.x -= n.x * (depth + 1e-4)
-                ball.y -= n.y * (depth + 1e-4)
+            for t in touches:
+                ball.x += t.normal[0] * (t.depth + SKIN)
+                ball.y += t.normal[1] * (t.depth + SKIN)
 
     def _resolve(self, ball: Ball, shape: pymunk.Shape | None, normal: tuple[float, float]) -> None:
         """The physics layer's impulse between ``ball`` and what it hit; then the game rules."""
@@ -451,7 +421,8 @@ class PaddleGame(Game):
             kind = "paddle"
             other = Body.make(PADDLE_MASS, (self.paddle.vx, self.paddle.vy))
         else:
-            kind = "brick" if shape is not None and shape.collision_type == 2 else "wall"
+            kind = "brick" if shape is not None and self.surfaces.kinds.get(shape) == "brick" \
+                else "wall"
             other = Body.make(math.inf, (0.0, 0.0))
         e, mu = SURFACES[kind]
         me = Body.make(BALL_MASS, (ball.vx, ball.vy), ball.spin, BALL_RADIUS, SOLID_SPHERE)
@@ -500,7 +471,7 @@ class PaddleGame(Game):
         self.score += 10
         if brick.hp <= 0 and brick.shape is not None:
             self.score += 50
-            self.space.remove(brick.shape)
+            self.surfaces.remove(brick.shape)
             brick.shape = None
             self.events.append("broken")
             if brick.power:
@@ -521,18 +492,17 @@ class PaddleGame(Game):
             space.add(body, circle)
             owner[circle] = i
         for i, a in enumerate(free):
-            for info in self._touching(space, a.x, a.y):
-                j = owner[info.shape]
+            for touch in touching(space, (a.x, a.y), BALL_RADIUS):
+                j = owner[touch.shape]
                 if j <= i:
                     continue
                 b = free[j]
-                contacts = info.contact_point_set
-                n = (contacts.normal.x, contacts.normal.y)
+                n = (-touch.normal[0], -touch.normal[1])  # from a toward b
                 e, mu = SURFACES["ball"]
                 result = contact_impulse(
                     Body.make(BALL_MASS, (a.vx, a.vy), a.spin, BALL_RADIUS),
                     Body.make(BALL_MASS, (b.vx, b.vy), b.spin, BALL_RADIUS), n, e, mu)
-                depth = -min(p.distance for p in contacts.points)
+                depth = touch.depth
                 a.x -= n[0] * depth / 2
                 a.y -= n[1] * depth / 2
                 b.x += n[0] * depth / 2

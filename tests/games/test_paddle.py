@@ -66,7 +66,7 @@ def _lone_ball(x: float, y: float, vx: float, vy: float, spin: float = 0.0) -> P
     game = PaddleGame.new()
     for brick in game.bricks:  # clear the bricks out of the way
         if brick.shape is not None:
-            game.space.remove(brick.shape)
+            game.surfaces.remove(brick.shape)
             brick.shape = None
         brick.hp = 1  # (still counted, so the level does not end)
     game.balls = [Ball(x, y, vx, vy, spin)]

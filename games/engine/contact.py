@@ -1,0 +1,220 @@
+"""Where a moving ball meets the world: swept circle contacts against pymunk shapes.
+
+pymunk gives the geometry; the physics layer (``physics/collision.py``,
+``physics/golf.py``...) decides what a contact does. Every game that moves a
+ball through walls, bricks, a paddle, a ground profile, a rim and a backboard,
+buoys or a barrier asks this module, with one convention:
+
+* **normal**: a unit vector *out of the surface, toward the ball's centre*
+  (the free side). :func:`physics.collision.contact_impulse` wants the line of
+  action from the ball toward the surface: pass ``-normal``.
+  A *one-sided* segment (a ground profile, added with :meth:`Surfaces.polyline`)
+  has its free side on the left of its direction (``a -> b``; up for a profile
+  drawn toward +x), and its contacts always have that side's normal, so a ball
+  found on the solid side is pushed back out, never through.
+* **time of impact**: :attr:`Hit.alpha` is the fraction in [0, 1] of the move
+  from ``start`` to ``end`` at which the circle first touches the surface; 0
+  for a circle that already overlaps it. :attr:`Hit.center` is the ball's
+  centre then.
+* **resting and leaving contacts**: a surface the ball moves away from or
+  along (``v . normal >= 0``) is no contact. A ball resting on one wall, or
+  just bounced off it, is free to leave it, and the sweep looks past that wall
+  for the first surface the ball *approaches*: a ball in a V between two walls
+  stops at the wall it moves toward instead of passing through it.
+* **two surfaces at once** (a corner, a V): the earliest contact wins, and at
+  the same ``alpha`` the one approached fastest; :func:`move` then meets the
+  other one at ``alpha = 0`` on its next pass, within the same tick.
+
+Everything here is deterministic: pymunk is only queried, never stepped.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import pymunk
+
+Vec = tuple[float, float]
+ALL = pymunk.ShapeFilter()
+SKIN = 1e-4
+"""m a ball is moved off a surface after a contact, so the next sweep starts clear of it."""
+
+
+@dataclass(frozen=True)
+class Hit:
+    """The first contact of a sweep: when, where, along which normal, and with what."""
+
+    alpha: float
+    center: Vec
+    normal: Vec
+    shape: pymunk.Shape
+    kind: str
+
+
+@dataclass(frozen=True)
+class Touch:
+    """An overlap of a circle with a shape: ``normal`` out of the shape toward the circle,
+    ``depth`` (m, > 0) how far the circle is inside."""
+
+    normal: Vec
+    depth: float
+    shape: pymunk.Shape
+    kind: str
+
+
+class Surfaces:
+    """The shapes a ball can hit, each with a ``kind`` ("wall", "brick", "ground"...).
+
+    Shapes may be static or belong to a kinematic body that the game moves
+    (a paddle); call ``space.reindex_shapes_for_body`` after moving it.
+    """
+
+    def __init__(self) -> None:
+        self.space = pymunk.Space()
+        self.kinds: dict[pymunk.Shape, str] = {}
+        self._free_side: dict[pymunk.Shape, Vec] = {}
+        self._probe_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)  # shapes hold it weakly
+
+    # --- building ----------------------------------------------------------------------
+    def add(self, shape: pymunk.Shape, kind: str) -> pymunk.Shape:
+        """Add ``shape`` (its body too, if it is not the static body and not yet added)."""
+        body = shape.body
+        if body is not None and body is not self.space.static_body \
+                and body not in self.space.bodies:
+            self.space.add(body)
+        self.space.add(shape)
+        self.kinds[shape] = kind
+        return shape
+
+    def segment(self, a: Vec, b: Vec, kind: str, one_sided: bool = False) -> pymunk.Segment:
+        """A segment from ``a`` to ``b``; ``one_sided``: solid on its right, free on its left."""
+        shape = pymunk.Segment(self.space.static_body, a, b, 0.0)
+        self.add(shape, kind)
+        if one_sided:
+            dx, dy = b[0] - a[0], b[1] - a[1]
+            length = math.hypot(dx, dy)
+            if length == 0.0:
+                raise ValueError(f"a one-sided segment needs two distinct points, got {a}, {b}")
+            self._free_side[shape] = (-dy / length, dx / length)
+        return shape
+
+    def polyline(self, points: Sequence[Vec], kind: str) -> list[pymunk.Segment]:
+        """A ground line through ``points``: one-sided segments, free side on the left."""
+        return [self.segment(a, b, kind, one_sided=True)
+                for a, b in itertools.pairwise(points)]
+
+    def box(self, center: Vec, size: Vec, kind: str) -> pymunk.Poly:
+        """A static axis-aligned box."""
+        (x, y), (w, h) = center, size
+        corners = [(x - w / 2, y - h / 2), (x + w / 2, y - h / 2), (x + w / 2, y + h / 2),
+                   (x - w / 2, y + h / 2)]
+        shape = pymunk.Poly(self.space.static_body, corners)
+        self.add(shape, kind)
+        return shape
+
+    def remove(self, shape: pymunk.Shape) -> None:
+        self.space.remove(shape)
+        del self.kinds[shape]
+        self._free_side.pop(shape, None)
+
+    # --- queries -----------------------------------------------------------------------
+    def _normal(self, shape: pymunk.Shape, normal: pymunk.Vec2d) -> Vec:
+        free = self._free_side.get(shape)
+        if free is not None and normal.x * free[0] + normal.y * free[1] < 0.0:
+            return free  # the ball is on the solid side: out is the free side, not through
+        return (float(normal.x), float(normal.y))
+
+    def sweep(self, start: Vec, end: Vec, radius: float, velocity: Vec | None = None,
+              ) -> Hit | None:
+        """The first surface a circle of ``radius`` moving from ``start`` to ``end`` touches
+        while approaching it, or None. ``velocity`` (default ``end - start``) decides which
+        surfaces it approaches; only its direction matters."""
+        vx, vy = velocity if velocity is not None else (end[0] - start[0], end[1] - start[1])
+        best: tuple[float, float, pymunk.SegmentQueryInfo, Vec] | None = None
+        for info in self.space.segment_query(start, end, radius, ALL):
+            normal = self._normal(info.shape, info.normal)
+            approach = vx * normal[0] + vy * normal[1]
+            if approach >= 0.0:
+                continue
+            if best is None or (info.alpha, approach) < (best[0], best[1]):
+                best = (info.alpha, approach, info, normal)
+        if best is None:
+            return None
+        alpha, _, info, normal = best
+        center = (start[0] + (end[0] - start[0]) * alpha, start[1] + (end[1] - start[1]) * alpha)
+        return Hit(alpha, center, normal, info.shape, self.kinds.get(info.shape, ""))
+
+    def touching(self, center: Vec, radius: float) -> list[Touch]:
+        """Every shape a circle at ``center`` overlaps (in pymunk's order)."""
+        return touching(self.space, center, radius, self._probe_body, self)
+
+    def push_out(self, center: Vec, radius: float, rounds: int = 4) -> Vec:
+        """``center`` moved out of every shape it overlaps (a few rounds, for corners)."""
+        x, y = center
+        for _ in range(rounds):
+            touches = self.touching((x, y), radius)
+            if not touches:
+                break
+            for t in touches:
+                x += t.normal[0] * (t.depth + SKIN)
+                y += t.normal[1] * (t.depth + SKIN)
+        return x, y
+
+
+def touching(space: pymunk.Space, center: Vec, radius: float,
+             probe_body: pymunk.Body | None = None,
+             surfaces: Surfaces | None = None) -> list[Touch]:
+    """Every shape of ``space`` that a circle at ``center`` overlaps (in pymunk's order).
+
+    ``surfaces`` (when the space is one) supplies kinds and one-sided normals.
+    """
+    body = probe_body or pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+    body.position = center
+    probe = pymunk.Circle(body, radius)
+    probe.cache_bb()
+    out = []
+    for info in space.shape_query(probe):
+        points = info.contact_point_set.points
+        if not points:
+            continue
+        n = -info.contact_point_set.normal  # pymunk's points from the probe toward the shape
+        normal = surfaces._normal(info.shape, n) if surfaces else (float(n.x), float(n.y))
+        kind = surfaces.kinds.get(info.shape, "") if surfaces else ""
+        out.append(Touch(normal, -min(p.distance for p in points), info.shape, kind))
+    return out
+
+
+Respond = Callable[[Hit], "Vec | None"]
+"""What a contact does: the ball's velocity after it, or None to stop moving this tick."""
+
+
+def move(surfaces: Surfaces, center: Vec, velocity: Vec, dt: float, radius: float,
+         respond: Respond, max_contacts: int = 6) -> tuple[Vec, Vec]:
+    """Move a ball for ``dt`` s in a straight line, answering each contact on the way.
+
+    At each contact the ball stops at :attr:`Hit.center`, ``respond(hit)``
+    gives its new velocity, it is moved :data:`SKIN` off the surface, and it
+    goes on for the rest of the tick. After ``max_contacts`` contacts in one
+    tick (a ball wedged in a corner) it stays where the last one left it: it
+    never moves through a surface. Returns the final centre and velocity.
+    """
+    (x, y), (vx, vy) = center, velocity
+    remaining = dt
+    for _ in range(max_contacts):
+        end = (x + vx * remaining, y + vy * remaining)
+        hit = surfaces.sweep((x, y), end, radius, (vx, vy))
+        if hit is None:
+            return end, (vx, vy)
+        x, y = hit.center
+        after = respond(hit)
+        remaining *= 1.0 - hit.alpha
+        x += hit.normal[0] * SKIN
+        y += hit.normal[1] * SKIN
+        if after is None or remaining <= 0.0:
+            return (x, y), after if after is not None else (vx, vy)
+        vx, vy = after
+    return (x, y), (vx, vy)
+
