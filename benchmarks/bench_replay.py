@@ -1,17 +1,21 @@
-"""Replay speed per game: ticks per second and times faster than real time.
+"""The frame budget of every game, measured on its golden replays (tests/replays/*.json).
 
-Runs each game's golden replays (tests/replays/*.json) headless, without
-drawing and with every tick drawn at 1280x720 (``--render``). Prints
-measured figures; asserts nothing. Targets (issue 3): >= 500x real time
-without drawing, >= 20x with drawing.
+Per game it prints: the CPU time of one tick (mean, p99 and worst over every
+tick of its replays, each replay run three times), the wall time of drawing
+one 1280x720 frame (view, banner and hint; mean, p99 and worst), and how many
+times faster than real time the replays run headless and with every tick
+drawn (``--render``; best of three runs). The budget (DESIGN.md): worst tick
+under 2 ms of CPU, a frame drawn in under 2 ms, ``--render`` at 60x real time
+or more. It asserts nothing: the figures are the result.
 
-    python benchmarks/bench_replay.py [--seconds S]
+    python benchmarks/bench_replay.py [--game NAME] [--size WxH]
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import time
 from collections import defaultdict
 from pathlib import Path
@@ -19,45 +23,98 @@ from pathlib import Path
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 
+import pygame
+
 from games.engine import replay as rp
+from games.engine.frame import draw_frame
+from games.engine.headless import init_headless
+from games.engine.loop import Session
 from games.registry import GAMES, lookup
 
 REPLAYS = Path(__file__).resolve().parent.parent / "tests" / "replays"
+RUNS = 3
 
 
-def measure(replays: list[rp.Replay], render: bool, budget: float) -> tuple[float, float]:
-    """(ticks per second, times real time) over repeated runs of the replays."""
-    ticks = 0
-    game_s = 0.0
-    start = time.perf_counter()
-    while time.perf_counter() - start < budget:
+def tick_times(replay: rp.Replay) -> list[float]:
+    """CPU seconds of each tick of one run of ``replay`` (no drawing)."""
+    game_cls, _ = GAMES[replay.game]
+    session = Session(game_cls(replay.settings), replay.seed)
+    by_tick = rp.commands_by_tick(replay)
+    out = []
+    clock = time.process_time
+    for tick in range(replay.ticks):
+        commands = by_tick.get(tick, [])
+        t0 = clock()
+        session.tick(commands)
+        out.append(clock() - t0)
+    return out
+
+
+def draw_times(replay: rp.Replay, size: tuple[int, int]) -> list[float]:
+    """Wall seconds of drawing each frame of one run of ``replay`` at ``size``."""
+    game_cls, view_cls = GAMES[replay.game]
+    game = game_cls(replay.settings)
+    session = Session(game, replay.seed)
+    view = view_cls(game)
+    surface = pygame.Surface(size)
+    by_tick = rp.commands_by_tick(replay)
+    out = []
+    for tick in range(replay.ticks):
+        session.tick(by_tick.get(tick, []))
+        t0 = time.perf_counter()
+        draw_frame(view, surface, 0.5)
+        out.append(time.perf_counter() - t0)
+    return out
+
+
+def times_real_time(replays: list[rp.Replay], render: bool, size: tuple[int, int]) -> float:
+    """Game seconds per wall second over all ``replays``, best of RUNS runs."""
+    best = 0.0
+    for _ in range(RUNS):
+        game_s = wall = 0.0
         for replay in replays:
-            result = rp.run(replay, lookup, render=render, size=(1280, 720))
-            ticks += result.ticks
+            result = rp.run(replay, lookup, render=render, size=size)
             game_s += result.game_seconds
-    wall = time.perf_counter() - start
-    return ticks / wall, game_s / wall
+            wall += result.wall_s
+        best = max(best, game_s / wall)
+    return best
+
+
+def p99(values: list[float]) -> float:
+    return statistics.quantiles(values, n=100)[98] if len(values) > 1 else values[0]
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seconds", type=float, default=2.0, help="time budget per figure")
+    parser.add_argument("--game", choices=sorted(GAMES), help="one game only")
+    parser.add_argument("--size", default="1280x720", help="frame size (default 1280x720)")
     args = parser.parse_args()
+    size = tuple(int(v) for v in args.size.lower().split("x"))
+    assert len(size) == 2
+    init_headless()
     by_game: dict[str, list[rp.Replay]] = defaultdict(list)
     for path in sorted(REPLAYS.glob("*.json")):
         replay = rp.load(path, lookup)
         by_game[replay.game].append(replay)
+    print(f"{'game':<15}{'ticks':>7}  {'tick CPU ms: mean':>17} {'p99':>6} {'worst':>6}"
+          f"  {'draw ms: mean':>13} {'p99':>6} {'worst':>6}  {'x real time':>11}"
+          f" {'--render':>9}")
     for name in GAMES:
+        if args.game and name != args.game:
+            continue
         replays = by_game.get(name)
         if not replays:
-            print(f"{name}: no golden replay to time")
+            print(f"{name:<15}  no golden replay to time")
             continue
-        total = sum(r.ticks for r in replays)
-        print(f"{name} ({len(replays)} replays, {total} ticks of {GAMES[name][0].dt} s)")
-        for render in (False, True):
-            tps, realtime = measure(replays, render, args.seconds)
-            label = "--render 1280x720" if render else "no drawing"
-            print(f"  {label:>18}: {tps:10,.0f} ticks/s  {realtime:8,.0f}x real time")
+        ticks = [t for r in replays for _ in range(RUNS) for t in tick_times(r)]
+        draws = [t for r in replays for t in draw_times(r, size)]  # type: ignore[arg-type]
+        headless = times_real_time(replays, False, size)  # type: ignore[arg-type]
+        rendered = times_real_time(replays, True, size)  # type: ignore[arg-type]
+        ms = 1000.0
+        print(f"{name:<15}{len(ticks) // RUNS:>7}  {statistics.fmean(ticks) * ms:>17.3f}"
+              f" {p99(ticks) * ms:>6.3f} {max(ticks) * ms:>6.2f}"
+              f"  {statistics.fmean(draws) * ms:>13.3f} {p99(draws) * ms:>6.3f}"
+              f" {max(draws) * ms:>6.2f}  {headless:>10,.0f}x {rendered:>8,.0f}x")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+import numpy as np
 import pygame
+
+from physics.ode import FloatArray
 
 
 class Camera:
@@ -41,6 +44,15 @@ class Camera:
 
     def points(self, world: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
         return [self.to_screen(x, y) for x, y in world]
+
+    def project(self, xs: FloatArray, ys: FloatArray) -> list[list[float]]:
+        """Screen points of the world points (``xs[i]``, ``ys[i]``), in one numpy pass:
+        for trails and profiles of hundreds of points (``pygame.draw.lines`` takes them)."""
+        cx, cy = self.center
+        sx = self.rect.centerx + (xs - cx) * self.scale
+        sy = self.rect.centery - (ys - cy) * self.scale
+        out: list[list[float]] = np.column_stack((sx, sy)).tolist()
+        return out
 
     def zoom(self, factor: float) -> None:
         if not factor > 0:

@@ -77,6 +77,7 @@ class Surfaces:
         self.kinds: dict[pymunk.Shape, str] = {}
         self._free_side: dict[pymunk.Shape, Vec] = {}
         self._probe_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)  # shapes hold it weakly
+        self._probes: dict[float, pymunk.Circle] = {}
 
     # --- building ----------------------------------------------------------------------
     def add(self, shape: pymunk.Shape, kind: str) -> pymunk.Shape:
@@ -149,7 +150,10 @@ class Surfaces:
 
     def touching(self, center: Vec, radius: float) -> list[Touch]:
         """Every shape a circle at ``center`` overlaps (in pymunk's order)."""
-        return touching(self.space, center, radius, self._probe_body, self)
+        probe = self._probes.get(radius)
+        if probe is None:  # one probe per radius, moved about: no garbage per query
+            probe = self._probes[radius] = pymunk.Circle(self._probe_body, radius)
+        return touching(self.space, center, radius, probe, self)
 
     def push_out(self, center: Vec, radius: float, rounds: int = 4) -> Vec:
         """``center`` moved out of every shape it overlaps (a few rounds, for corners)."""
@@ -165,15 +169,17 @@ class Surfaces:
 
 
 def touching(space: pymunk.Space, center: Vec, radius: float,
-             probe_body: pymunk.Body | None = None,
+             probe: pymunk.Circle | None = None,
              surfaces: Surfaces | None = None) -> list[Touch]:
     """Every shape of ``space`` that a circle at ``center`` overlaps (in pymunk's order).
 
-    ``surfaces`` (when the space is one) supplies kinds and one-sided normals.
+    ``probe`` is a circle of ``radius`` outside the space to move there (one is made
+    when None); ``surfaces`` (when the space is one) supplies kinds and one-sided normals.
     """
-    body = probe_body or pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-    body.position = center
-    probe = pymunk.Circle(body, radius)
+    if probe is None:
+        probe = pymunk.Circle(pymunk.Body(body_type=pymunk.Body.KINEMATIC), radius)
+    assert probe.body is not None
+    probe.body.position = center
     probe.cache_bb()
     out = []
     for info in space.shape_query(probe):

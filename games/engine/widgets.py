@@ -10,9 +10,11 @@ import math
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from functools import cache
+from functools import cache, lru_cache
 
 import pygame
+
+from physics.ode import FloatArray
 
 from .assets import font
 from .camera import Camera
@@ -24,10 +26,17 @@ PANEL: Color = (20, 24, 32)
 ACCENT: Color = (255, 200, 60)
 
 
+@lru_cache(maxsize=1024)
+def rendered(message: str, size: int, color: Color, bold: bool = False) -> pygame.Surface:
+    """``message`` rendered (antialiased), cached: a HUD redraws the same lines every frame.
+    The surface is shared: blit it, never draw on it."""
+    return font(size, bold).render(message, True, color)
+
+
 def text(surface: pygame.Surface, message: str, pos: tuple[float, float], size: int = 18,
          color: Color = WHITE, anchor: str = "topleft", bold: bool = False) -> pygame.Rect:
     """Draw one line of text; ``anchor`` is a pygame.Rect attribute name ("center"...)."""
-    image = font(size, bold).render(message, True, color)
+    image = rendered(message, size, color, bold)
     rect = image.get_rect(**{anchor: (round(pos[0]), round(pos[1]))})
     surface.blit(image, rect)
     return rect
@@ -158,33 +167,24 @@ def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int =
     surface.blit(box, box.get_rect(midtop=(surface.get_width() // 2, y)))
 
 
-@dataclass
-class GhostTrails:
-    """The current trail plus the last ``keep`` finished ones, drawn fading with age."""
-
-    keep: int = 5
-    current: list[tuple[float, float]] = field(default_factory=list)
-    ghosts: deque[list[tuple[float, float]]] = field(default_factory=deque)
-
-    def finish(self) -> None:
-        """Move the current trail to the ghosts (oldest dropped beyond ``keep``)."""
-        if len(self.current) > 1:
-            self.ghosts.append(self.current)
-            while len(self.ghosts) > self.keep:
-                self.ghosts.popleft()
-        self.current = []
-
-    def draw(self, surface: pygame.Surface, camera: Camera, color: Color = WHITE,
-             ghost_color: Color = (120, 160, 220)) -> None:
-        background = surface.get_at((camera.rect.left + 1, camera.rect.top + 1))[:3]
-        n = len(self.ghosts)
-        for age, trail in enumerate(reversed(self.ghosts)):
-            fade = 0.75 * (1 - age / (n + 1))
-            c = tuple(round(b + (g - b) * fade) for g, b in zip(ghost_color, background,
-                                                                 strict=True))
-            pygame.draw.lines(surface, c, False, camera.points(trail), 2)
-        if len(self.current) > 1:
-            pygame.draw.lines(surface, color, False, camera.points(self.current), 2)
+def draw_trails(surface: pygame.Surface, camera: Camera, ghosts: Sequence[FloatArray],
+                current: FloatArray | None, axes: tuple[int, int] = (0, 1),
+                color: Color = WHITE, ghost_color: Color = (120, 160, 220)) -> None:
+    """Trails of ``(n, k)`` point arrays: ``ghosts`` fading with age (oldest first), then
+    ``current`` bright. ``axes`` picks the two columns drawn (x-z for a side view)."""
+    a, b = axes
+    background = surface.get_at((camera.rect.left + 1, camera.rect.top + 1))[:3]
+    n = len(ghosts)
+    for age, trail in enumerate(reversed(ghosts)):
+        if len(trail) < 2:
+            continue
+        fade = 0.75 * (1 - age / (n + 1))
+        c = tuple(round(bg + (g - bg) * fade) for g, bg in zip(ghost_color, background,
+                                                                strict=True))
+        pygame.draw.lines(surface, c, False, camera.project(trail[:, a], trail[:, b]), 2)
+    if current is not None and len(current) > 1:
+        pygame.draw.lines(surface, color, False, camera.project(current[:, a], current[:, b]),
+                          2)
 
 
 @dataclass

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pygame
 
 from games.engine import widgets as w
@@ -13,6 +14,7 @@ from games.engine.camera import Camera
 from games.engine.commands import Command
 from games.engine.game import View
 from physics import golf
+from physics.ode import FloatArray
 
 from .course import Hole
 from .model import ACCURACY_RANGE, PUTT_MAX_SPEED, TOP_SPEED, Golf
@@ -32,6 +34,9 @@ class GolfView(View):
     def __init__(self, game: Golf) -> None:
         super().__init__(game)
         self.inset_camera: Camera | None = None
+        self._follow: Camera | None = None
+        self._map: tuple[tuple[int, tuple[int, int]], pygame.Surface, Camera] | None = None
+        self._profile_cache: tuple[Hole, FloatArray] | None = None
         self._runs: tuple[int, list[tuple[float, float, str]]] | None = None
 
     # --- helpers -------------------------------------------------------------------------
@@ -55,7 +60,7 @@ class GolfView(View):
         g = self.game
         return (g.phase in ("aim", "power") and g.club == "putter") or (
             g.phase == "roll" and g.hole.ground_at(g.rolling.x, g.rolling.y) == "green"
-            and g.last_shot is not None and g.last_shot.get("club") == "Putter")
+            and g.last_shot is not None and g.last_shot.putt)
 
     # --- drawing -------------------------------------------------------------------------
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
@@ -77,41 +82,63 @@ class GolfView(View):
     def banner_visible(self) -> bool:
         return self.game.phase not in ("holed", "done")  # the scorecard says it
 
+    def _side_camera(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> Camera:
+        """The side view's camera: framing the ball and the pin while aiming (whichever side
+        the pin is on), following the ball while it moves (in either direction)."""
+        g, hole = self.game, self.game.hole
+        width, height = surface.get_size()
+        current = g.flight.current_points()
+        top = max(float(current[:, 2].max()) if current is not None else 0.0, ball[2]) + 6.0
+        base = min(z for _, z in hole.profile) - 1.0
+        if g.phase in ("flight", "roll"):
+            span = 170.0
+            scale = min(width / span, height * 0.62 / max(top - base, 1.0))
+            cam = self._follow
+            if cam is None or cam.rect != surface.get_rect():
+                cam = self._follow = Camera(surface.get_rect(), scale, (ball[0], 0.0))
+            cam.scale = scale
+            cam.follow(ball[0], cam.center[1], keep=0.3)
+        else:
+            pin = hole.pin[0]
+            lo, hi = min(ball[0], pin), max(ball[0], pin)
+            span = min(max(hi - lo + 45.0, 60.0), 420.0)
+            scale = min(width / span, height * 0.62 / max(top - base, 1.0))
+            if hi - lo + 45.0 > span:  # too far to show both: the ball, looking at the pin
+                mid = ball[0] + (0.42 if pin >= ball[0] else -0.42) * width / scale
+            else:
+                mid = (lo + hi) / 2
+            cam = Camera(surface.get_rect(), scale, (mid, 0.0))
+            self._follow = cam  # a shot starts from this framing
+        cam.center = (cam.center[0], base + 0.28 * height / scale)
+        return cam
+
     def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
         g, hole = self.game, self.game.hole
         width, height = surface.get_size()
         surface.blit(w.gradient((width, height), SKY_TOP, SKY_BOTTOM), (0, 0))
-        moving = g.phase in ("flight", "roll")
-        if moving:  # follow the ball
-            span = 170.0
-            left = max(float(g.shot_start[0]) - 0.1 * span, ball[0] - 0.6 * span)
-        else:  # frame the ball and the pin
-            span = min(max(g.distance_to_pin + 45.0, 60.0), 420.0)
-            left = ball[0] - 0.08 * span
-        top = max([z for _, _, z in g.trail] + [ball[2], 0.0]) + 6.0
-        base = min(z for _, z in hole.profile) - 1.0
-        scale = min(width / span, height * 0.62 / max(top - base, 1.0))
-        cam = Camera(surface.get_rect(), scale)
-        cam.center = (left + width / scale / 2, base + 0.22 * height / scale)
-        # ground: soil below the profile, then a strip coloured by the kind of ground
-        pts = cam.points(hole.profile)
+        cam = self._side_camera(surface, ball)
+        scale = cam.scale
+        # ground: soil below the profile, then a strip along it coloured by the kind of ground
+        profile = self._profile(hole)
+        pts = cam.project(profile[:, 0], profile[:, 1])
         pygame.draw.polygon(surface, SOIL, [(0, height), (0, pts[0][1]), *pts,
                                             (width, pts[-1][1]), (width, height)])
+        stripe = max(6, round(0.6 * scale))
+        left, right = cam.world_left, cam.world_right
         for x0, x1, name in self._ground_runs(hole):
-            a = cam.to_screen(x0, hole.height(x0))
-            b = cam.to_screen(x1, hole.height(x1))
-            pygame.draw.line(surface, COLORS[name], a, b, max(6, round(0.6 * scale)))
+            if x1 < left or x0 > right:
+                continue
+            inside = profile[(profile[:, 0] > x0) & (profile[:, 0] < x1)]
+            xs = np.concatenate(([x0], inside[:, 0], [x1]))
+            zs = np.concatenate(([hole.height(x0)], inside[:, 1], [hole.height(x1)]))
+            pygame.draw.lines(surface, COLORS[name], False, cam.project(xs, zs), stripe)
         # flag and cup
         px, pz = cam.to_screen(hole.pin[0], hole.height(hole.pin[0]))
         pygame.draw.line(surface, (235, 235, 235), (px, pz), (px, pz - 50), 2)
         pygame.draw.polygon(surface, FLAG, [(px, pz - 50), (px + 22, pz - 44), (px, pz - 38)])
         # this hole's earlier shots as ghosts, the current one bright
-        ghosts = w.GhostTrails(keep=max(len(g.trails), 1))
-        for trail in g.trails:
-            ghosts.current = [(x, z) for x, _, z in trail]
-            ghosts.finish()
-        ghosts.current = [(x, z) for x, _, z in g.trail]
-        ghosts.draw(surface, cam, ghost_color=(230, 230, 250))
+        w.draw_trails(surface, cam, list(g.flight.ghosts), g.flight.current_points(), (0, 2),
+                      ghost_color=(230, 230, 250))
         bx, bz = cam.to_screen(ball[0], ball[2])
         pygame.draw.circle(surface, (250, 250, 250), (bx, bz - 3), 4)
         if g.phase in ("aim", "power", "accuracy") and g.club != "putter":
@@ -119,6 +146,12 @@ class GolfView(View):
             length = 60
             w.arrow(surface, (bx, bz - 3), (bx + length * math.cos(loft) * math.cos(
                 math.radians(g.aim_deg)), bz - 3 - length * math.sin(loft)), width=2, head=8)
+
+    def _profile(self, hole: Hole) -> FloatArray:
+        """The hole's ground profile as an (n, 2) array, made once per hole."""
+        if self._profile_cache is None or self._profile_cache[0] is not hole:
+            self._profile_cache = (hole, np.array(hole.profile, dtype=np.float64))
+        return self._profile_cache[1]
 
     def _green(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
         """Top view of the green for putting: cup, ball, aim line and the slope."""
@@ -143,10 +176,10 @@ class GolfView(View):
         pygame.draw.line(surface, (235, 235, 235), cup, (cup[0], cup[1] - 40), 2)
         pygame.draw.polygon(surface, FLAG, [(cup[0], cup[1] - 40), (cup[0] + 18, cup[1] - 35),
                                             (cup[0], cup[1] - 30)])
-        trail = g.trail if g.phase == "roll" else []
-        if len(trail) > 1:
+        trail = g.flight.current_points() if g.phase == "roll" else None
+        if trail is not None and len(trail) > 1:
             pygame.draw.lines(surface, (250, 250, 250), False,
-                              cam.points((x, y) for x, y, _ in trail), 2)
+                              cam.project(trail[:, 0], trail[:, 1]), 2)
         bpos = cam.to_screen(ball[0], ball[1])
         if g.phase in ("aim", "power"):
             a = math.radians(g.aim_deg)
@@ -165,40 +198,51 @@ class GolfView(View):
         w.text(surface, f"putt: {g.distance_to_pin:.1f} m to the cup",
                (width // 2, 12), 22, w.WHITE, "midtop", True)
 
+    def _inset_map(self, hole: Hole, size: tuple[int, int]) -> tuple[pygame.Surface, Camera]:
+        """The still part of the top view (fairway, hazards, green), drawn once per hole."""
+        key = (id(hole), size)
+        if self._map is None or self._map[0] != key:
+            box = pygame.Surface(size)
+            box.fill(COLORS["rough"])
+            cam = Camera.fit(box.get_rect(), hole.x_min, -hole.out_of_bounds_y, hole.x_max,
+                             hole.out_of_bounds_y, margin=0.01)
+            left, top = cam.to_screen(hole.x_min, hole.fairway_half_width)
+            right, bottom = cam.to_screen(hole.x_max, -hole.fairway_half_width)
+            pygame.draw.rect(box, COLORS["fairway"], (left, top, right - left, bottom - top))
+            for region in hole.regions:
+                color = COLORS[region.ground]
+                if region.x_band:
+                    x0, _ = cam.to_screen(region.x_band[0], 0.0)
+                    x1, _ = cam.to_screen(region.x_band[1], 0.0)
+                    pygame.draw.rect(box, color, (x0, 0, max(x1 - x0, 1), size[1]))
+                elif region.circle:
+                    cx, cy, r = region.circle
+                    pygame.draw.circle(box, color, cam.to_screen(cx, cy), max(r * cam.scale, 2))
+            self._map = (key, box, cam)
+        return self._map[1], self._map[2]
+
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
                ball: tuple[float, float, float]) -> None:
         """Top view of the whole hole: fairway, hazards, green, the shots and the ball."""
         g, hole = self.game, self.game.hole
-        box = pygame.Surface(rect.size)
-        box.fill(COLORS["rough"])
-        cam = Camera.fit(box.get_rect(), hole.x_min, -hole.out_of_bounds_y, hole.x_max,
-                         hole.out_of_bounds_y, margin=0.01)
-        self.inset_camera = Camera(rect, cam.scale, cam.center)
-        left, top = cam.to_screen(hole.x_min, hole.fairway_half_width)
-        right, bottom = cam.to_screen(hole.x_max, -hole.fairway_half_width)
-        pygame.draw.rect(box, COLORS["fairway"], (left, top, right - left, bottom - top))
-        for region in hole.regions:
-            color = COLORS[region.ground]
-            if region.x_band:
-                x0, _ = cam.to_screen(region.x_band[0], 0.0)
-                x1, _ = cam.to_screen(region.x_band[1], 0.0)
-                pygame.draw.rect(box, color, (x0, 0, max(x1 - x0, 1), rect.height))
-            elif region.circle:
-                cx, cy, r = region.circle
-                pygame.draw.circle(box, color, cam.to_screen(cx, cy), max(r * cam.scale, 2))
-        for trail in [*g.trails, g.trail]:
+        box, fit = self._inset_map(hole, rect.size)
+        surface.blit(box, rect)
+        cam = self.inset_camera = Camera(rect, fit.scale, fit.center)
+        clip = surface.get_clip()
+        surface.set_clip(rect)
+        for trail in g.flight.trails():
             if len(trail) > 1:
-                pygame.draw.lines(box, (240, 240, 250), False,
-                                  cam.points((x, y) for x, y, _ in trail), 1)
-        pygame.draw.circle(box, FLAG, cam.to_screen(*hole.pin), 3)
+                pygame.draw.lines(surface, (240, 240, 250), False,
+                                  cam.project(trail[:, 0], trail[:, 1]), 1)
+        pygame.draw.circle(surface, FLAG, cam.to_screen(*hole.pin), 3)
         bpos = cam.to_screen(ball[0], ball[1])
         if g.phase in ("aim", "power", "accuracy"):
             a = math.radians(g.aim_deg)
             aim_len = min(g.distance_to_pin, 250.0)
             end = cam.to_screen(ball[0] + aim_len * math.cos(a), ball[1] + aim_len * math.sin(a))
-            pygame.draw.line(box, (250, 240, 150), bpos, end, 1)
-        pygame.draw.circle(box, (255, 255, 255), bpos, 3)
-        surface.blit(box, rect)
+            pygame.draw.line(surface, (250, 240, 150), bpos, end, 1)
+        pygame.draw.circle(surface, (255, 255, 255), bpos, 3)
+        surface.set_clip(clip)
         pygame.draw.rect(surface, w.WHITE, rect, 1)
         w.text(surface, "top view: click to aim", (rect.left + 4, rect.bottom + 2), 14)
 
@@ -227,13 +271,12 @@ class GolfView(View):
             w.arrow(surface, (cx - k * wx / 2, cy + k * wy / 2), (cx + k * wx / 2, cy - k * wy / 2),
                     (240, 240, 255), 3, 8)
         shot = g.last_shot
-        if shot and "total_m" in shot:
-            rows = [f"{shot['club']}: ball speed {shot['ball_speed_mps']:.1f} m/s"]
-            if "launch_angle_deg" in shot:
-                rows += [f"launch {shot['launch_angle_deg']:.1f} deg, spin "
-                         f"{shot['spin_rpm']:.0f} rpm",
-                         f"carry {shot['carry_m']:.1f} m, apex {shot['apex_m']:.1f} m"]
-            rows.append(f"total {shot['total_m']:.1f} m")
+        if shot and shot.total_m is not None:
+            rows = [f"{shot.club}: ball speed {shot.ball_speed_mps:.1f} m/s"]
+            if shot.launch_angle_deg is not None and shot.spin_rpm is not None:
+                rows += [f"launch {shot.launch_angle_deg:.1f} deg, spin {shot.spin_rpm:.0f} rpm",
+                         f"carry {shot.carry_m or 0.0:.1f} m, apex {shot.apex_m or 0.0:.1f} m"]
+            rows.append(f"total {shot.total_m:.1f} m")
             w.panel(surface, rows, (10, rect.bottom + 8), 16, title="last shot")
 
     def _to_par(self) -> int:

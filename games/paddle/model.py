@@ -34,7 +34,7 @@ import pymunk
 
 from games.engine.assets import asset_dir, data_names
 from games.engine.commands import CommandSpec, CommandValue
-from games.engine.contact import SKIN, Hit, Surfaces, move, touching
+from games.engine.contact import SKIN, Hit, Surfaces, move
 from games.engine.game import Game, SettingSpec, Tone
 from physics.collision import SOLID_SPHERE, Body, contact_impulse
 
@@ -481,28 +481,29 @@ class PaddleGame(Game):
         free = [b for b in self.balls if b.stuck is None]
         if len(free) < 2:
             return
-        space = pymunk.Space()
-        owner: dict[pymunk.Shape, int] = {}
-        bodies = []  # kept alive: shapes refer to their bodies weakly
-        for i, ball in enumerate(free):
-            body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-            bodies.append(body)
-            body.position = (ball.x, ball.y)
-            circle = pymunk.Circle(body, BALL_RADIUS)
-            space.add(body, circle)
-            owner[circle] = i
+        # Pairs are found as one query per ball would find them: the others where they were
+        # when the pass began, this ball where it was when its turn came. Circle-circle
+        # contact is Chipmunk's (normal, and depth between the contact points), computed
+        # here without building a pymunk space every tick.
+        at = [(b.x, b.y) for b in free]
         for i, a in enumerate(free):
-            for touch in touching(space, (a.x, a.y), BALL_RADIUS):
-                j = owner[touch.shape]
-                if j <= i:
-                    continue
+            ax, ay = a.x, a.y
+            for j in range(i + 1, len(free)):
                 b = free[j]
-                n = (-touch.normal[0], -touch.normal[1])  # from a toward b
+                dx, dy = at[j][0] - ax, at[j][1] - ay
+                dist2 = dx * dx + dy * dy
+                if dist2 >= (2 * BALL_RADIUS) ** 2:
+                    continue
+                dist = math.sqrt(dist2)
+                n = (dx * (1.0 / dist), dy * (1.0 / dist)) if dist else (1.0, 0.0)  # a to b
+                # the depth between the two contact points along n, as Chipmunk reports it
+                gap_x = (at[j][0] - n[0] * BALL_RADIUS) - (ax + n[0] * BALL_RADIUS)
+                gap_y = (at[j][1] - n[1] * BALL_RADIUS) - (ay + n[1] * BALL_RADIUS)
+                depth = -(gap_x * n[0] + gap_y * n[1])
                 e, mu = SURFACES["ball"]
                 result = contact_impulse(
                     Body.make(BALL_MASS, (a.vx, a.vy), a.spin, BALL_RADIUS),
                     Body.make(BALL_MASS, (b.vx, b.vy), b.spin, BALL_RADIUS), n, e, mu)
-                depth = touch.depth
                 a.x -= n[0] * depth / 2
                 a.y -= n[1] * depth / 2
                 b.x += n[0] * depth / 2

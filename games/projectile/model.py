@@ -19,11 +19,13 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Mapping
-from typing import ClassVar
+from dataclasses import asdict, dataclass
+from typing import Any, ClassVar
 
 import numpy as np
 
 from games.engine.commands import CommandSpec, CommandValue
+from games.engine.flight import FlightTracker
 from games.engine.game import Game, Setting, SettingSpec, Tone
 from physics.ode import FloatArray, locate_crossing
 from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, state
@@ -51,6 +53,30 @@ RATES = {
 }
 LIMITS = {"angle_deg": ANGLE_RANGE, "speed_mps": SPEED_RANGE, "azimuth_deg": AZIMUTH_RANGE,
           "wind_mps": WIND_RANGE, "tilt_deg": TILT_RANGE}
+
+
+@dataclass(frozen=True)
+class RangeShot:
+    """One shot at the range: how it was launched and where it came down."""
+
+    model: int
+    angle_deg: float
+    speed_mps: float
+    azimuth_deg: float
+    wind_mps: float
+    """the wind it flew in (0 below model 3)"""
+    tilt_deg: float
+    """the spin axis' tilt (0 below model 4)"""
+    carry_m: float
+    lateral_m: float
+    flight_time_s: float
+    apex_m: float
+    landing_speed_mps: float
+    miss_m: float
+    """distance of the landing from the flag"""
+    target_m: float
+    hit: bool
+    lost: bool
 
 
 def _hold(name: str, help_text: str, key: str) -> CommandSpec:
@@ -114,16 +140,17 @@ class ProjectileRange(Game):
         self.total_shots = 0
         self.shots = 0
         self.holes: list[int] = []
-        self.last_shot: dict[str, object] | None = None
-        self.trail: list[tuple[float, float, float]] = []
+        self.last_shot: RangeShot | None = None
+        self._launch: dict[str, Any] = {}
+        """the launch fields of the shot in the air (RangeShot's first six)"""
+        self.flight = FlightTracker(keep=KEEP_TRAILS)
+        """this target's shots: the current trail and the last few as ghosts"""
         self.speeds: list[float] = []
         """ground speed (m/s) at each tick of the current or last flight"""
-        self.trails: list[list[tuple[float, float, float]]] = []
         self._ball: FloatArray | None = None
         self._prev_ball: FloatArray | None = None
         self._flight_t = 0.0
         self._apex = 0.0
-        self._launch: dict[str, object] = {}
         self._new_target()
 
     def _new_target(self) -> None:
@@ -186,7 +213,7 @@ class ProjectileRange(Game):
         self._prev_ball = self._ball
         self._flight_t = 0.0
         self._apex = 0.0
-        self.trail = [(0.0, 0.0, 0.0)]
+        self.flight.start((0.0, 0.0, 0.0))
         self.speeds = [self.speed_mps]
         self.say("")  # the last shot's verdict goes when the next ball flies
         self.shots += 1
@@ -215,19 +242,19 @@ class ProjectileRange(Game):
         elif t1 >= MAX_FLIGHT_S:
             self._land(q, t1, lost=True)
         else:
-            self.trail.append((float(q[X]), float(q[Y]), float(q[Z])))
+            self.flight.add((float(q[X]), float(q[Y]), float(q[Z])))
 
     def _land(self, q: FloatArray, t: float, lost: bool) -> None:
         x, y = float(q[X]), float(q[Y])
-        self.trail.append((x, y, max(float(q[Z]), 0.0)))
+        self.flight.add((x, y, max(float(q[Z]), 0.0)))
+        self.flight.land((x, y, max(float(q[Z]), 0.0)))
         miss = math.hypot(x - self.target_m, y)
         hit = not lost and miss <= TARGET_RADIUS_M
         speed = float(np.sqrt(q[VX] ** 2 + q[VY] ** 2 + q[VZ] ** 2))
-        self.last_shot = {**self._launch, "carry_m": x, "lateral_m": y, "flight_time_s": t,
-                          "apex_m": self._apex, "landing_speed_mps": speed, "miss_m": miss,
-                          "target_m": self.target_m, "hit": hit, "lost": lost}
-        self.trails.append(self.trail)
-        del self.trails[:-KEEP_TRAILS]
+        self.last_shot = RangeShot(**self._launch, carry_m=x, lateral_m=y, flight_time_s=t,
+                                   apex_m=self._apex, landing_speed_mps=speed, miss_m=miss,
+                                   target_m=self.target_m, hit=hit, lost=lost)
+        self.flight.finish()
         self._ball = self._prev_ball = None
         self.events.append("land")
         if lost:
@@ -239,7 +266,7 @@ class ProjectileRange(Game):
             self.say(f"On target! {self.shots} shot{'s' if self.shots != 1 else ''}")
             self.holes.append(self.shots)
             self.shots = 0
-            self.trails = []
+            self.flight.clear()
             self._new_target()
 
     # --- outcome -----------------------------------------------------------------
@@ -252,7 +279,7 @@ class ProjectileRange(Game):
             "shots_per_target": list(self.holes),
             "shots_at_current_target": self.shots,
             "total_shots": self.total_shots,
-            "last_shot": dict(self.last_shot) if self.last_shot else None,
+            "last_shot": asdict(self.last_shot) if self.last_shot else None,
         }
 
     def state_values(self) -> list[float]:

@@ -35,10 +35,9 @@ class ProjectileView(View):
         g = self.game
         right = g.target_m + 40.0
         top = 50.0
-        for trail in [*g.trails, g.trail]:
-            for x, _, z in trail:
-                right = max(right, x + 20.0)
-                top = max(top, z * 1.15)
+        for trail in g.flight.trails():
+            right = max(right, float(trail[:, 0].max()) + 20.0)
+            top = max(top, float(trail[:, 2].max()) * 1.15)
         return right, top
 
     # --- drawing -----------------------------------------------------------------
@@ -67,12 +66,7 @@ class ProjectileView(View):
             pygame.draw.line(surface, GRASS_DARK, (mx, my), (mx, my + 10), 2)
             w.text(surface, f"{mark} m", (mx, my + 12), 14, anchor="midtop")
         # trails: this target's earlier shots as ghosts, the current one bright
-        ghosts = w.GhostTrails(keep=len(g.trails))
-        for trail in g.trails:
-            ghosts.current = [(x, z) for x, _, z in trail]
-            ghosts.finish()
-        ghosts.current = [(x, z) for x, _, z in g.trail] if g.flying else []
-        ghosts.draw(surface, cam)
+        w.draw_trails(surface, cam, list(g.flight.ghosts), g.flight.current_points(), (0, 2))
         # launcher and aim arrow
         ox, oy = cam.to_screen(0.0, 0.0)
         pygame.draw.circle(surface, (60, 60, 70), (ox, oy), 9)
@@ -112,11 +106,11 @@ class ProjectileView(View):
         a = math.radians(g.azimuth_deg)
         w.arrow(surface, (ox, oy), (ox + 40 * math.cos(a), oy - 40 * math.sin(a)), width=2,
                 head=6)
-        for trail in [*g.trails, g.trail] if g.flying else g.trails:
+        for trail in g.flight.trails():
             if len(trail) > 1:
                 pygame.draw.lines(surface, (200, 220, 255), False,
-                                  cam.points((x, y) for x, y, _ in trail), 1)
-        for trail in g.trails:
+                                  cam.project(trail[:, 0], trail[:, 1]), 1)
+        for trail in g.flight.ghosts:
             lx, ly = cam.to_screen(trail[-1][0], trail[-1][1])
             pygame.draw.circle(surface, BALL, (lx, ly), 3)
         if ball is not None:
@@ -141,10 +135,10 @@ class ProjectileView(View):
         shot = g.last_shot
         if shot:
             rows = [
-                f"flight time {shot['flight_time_s']:.2f} s",
-                f"carry {shot['carry_m']:.1f} m   lateral {shot['lateral_m']:+.1f} m",
-                f"apex {shot['apex_m']:.1f} m",
-                f"landing {shot['miss_m']:.1f} m from the flag",
+                f"flight time {shot.flight_time_s:.2f} s",
+                f"carry {shot.carry_m:.1f} m   lateral {shot.lateral_m:+.1f} m",
+                f"apex {shot.apex_m:.1f} m",
+                f"landing {shot.miss_m:.1f} m from the flag",
             ]
             w.panel(surface, rows, (12, ground_px + 8), 16, title="last shot")
         width = surface.get_width()

@@ -191,8 +191,8 @@ def test_a_pure_shot_flies_straight_along_its_aim(aim: float) -> None:
     session.tick([("aim", aim)])
     game.wind = (0.0, 0.0)
     _swing(session, 16)
-    while game.phase == "flight" and game.first_bounce is None:
+    while game.phase == "flight" and game.flight.landing is None:
         session.tick([])
-    assert game.first_bounce is not None
-    x, y = game.first_bounce
+    assert game.flight.landing is not None
+    x, y, _ = game.flight.landing
     assert math.degrees(math.atan2(y, x)) == pytest.approx(aim, abs=1e-6)

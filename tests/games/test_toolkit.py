@@ -1,10 +1,12 @@
 """The view toolkit: camera transforms and the widgets' layout arithmetic."""
 
+import numpy as np
 import pygame
 import pytest
 
 from games.engine import widgets as w
 from games.engine.camera import Camera
+from games.engine.flight import FlightTracker
 from games.engine.headless import init_headless
 
 
@@ -48,8 +50,21 @@ def test_panels_and_tables_measure_what_they_draw() -> None:
         plot.add(float(v))
     assert list(plot.values) == [3.0, 4.0, 5.0, 6.0, 7.0]
     plot.draw(surface, pygame.Rect(300, 300, 200, 80))
-    trails = w.GhostTrails(keep=2)
+    flight = FlightTracker(keep=2)
     for i in range(4):
-        trails.current = [(0.0, 0.0), (float(i), 1.0)]
-        trails.finish()
-    assert len(trails.ghosts) == 2
+        flight.start((0.0, 0.0, 0.0))
+        for k in range(1, 200):  # past the trail's first capacity
+            flight.add((k * 0.1, 0.0, float(i) + k * 0.01))
+        flight.land((20.0, 0.0, 0.0))
+        flight.land((30.0, 0.0, 0.0))  # the first landing stays
+        if i < 3:
+            flight.finish()
+    assert len(flight.ghosts) == 2 and flight.flying
+    assert flight.landing == (20.0, 0.0, 0.0)
+    assert flight.apex == pytest.approx((19.9, 0.0, 3 + 1.99))
+    assert flight.position(0.5) == pytest.approx((19.85, 0.0, 4.985))
+    assert [len(t) for t in flight.trails()] == [200, 200, 200]
+    cam = Camera.fit(surface.get_rect(), 0.0, 0.0, 20.0, 5.0)
+    w.draw_trails(surface, cam, list(flight.ghosts), flight.current_points(), (0, 2))
+    projected = cam.project(np.array([0.0, 20.0]), np.array([0.0, 5.0]))
+    assert np.allclose(projected, [cam.to_screen(0.0, 0.0), cam.to_screen(20.0, 5.0)])
