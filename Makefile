@@ -22,7 +22,7 @@ $(STAMP): pyproject.toml | $(PY)
 test: export SDL_VIDEODRIVER = dummy
 test: export SDL_AUDIODRIVER = dummy
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n 2
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/mypy --strict physics games
 
