@@ -33,7 +33,13 @@ Two variants:
   on without limit (and layer 0 below sea level). The first layer is chosen
   with ``h <= 11000``, the others with ``h < top``, as in the book.
 
-Depends on the standard library only; copy it freely.
+Example, the tropopause (11 km geopotential) of the standard::
+
+    >>> air = atmosphere(geometric(11000.0))
+    >>> round(air.temperature_K, 2), round(air.pressure_Pa, 2)
+    (216.65, 22632.06)
+
+Copy: this file alone (the standard library is its only need).
 """
 
 from __future__ import annotations

@@ -33,7 +33,13 @@ rolling); beyond it, it slides. For a solid sphere (``I = 2/5 m R^2``)
 hitting a fixed surface the sticking impulse is ``(2/7)*m*u_t``: the factor
 of the book's club-ball impact.
 
-Depends on numpy only; copy it freely.
+Example, the book's SphereCollision defaults (10 kg at 10 m/s meets 5 kg at
+-5 m/s, e = 0.9)::
+
+    >>> line_of_action(10.0, 10.0, 5.0, -5.0, 0.9)
+    (0.5, 14.0)
+
+Copy: this file alone (numpy is its only need).
 """
 
 from __future__ import annotations
@@ -43,8 +49,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
-from .ode import FloatArray
+FloatArray = NDArray[np.float64]
 
 SOLID_SPHERE = 0.4
 """Moment of inertia factor k in I = k*m*R^2 for a solid sphere."""

@@ -36,7 +36,17 @@ changes its spin, then rolls with the surface's rolling resistance, pulled
 down any slope, until it stops. The cup captures a rolling ball whose centre
 passes within the cup's radius at no more than :data:`CAPTURE_SPEED`.
 
-Depends on numpy, ode.py, projectile.py and collision.py.
+Example, the book's first chapter 7 scenario (driver, 45 m/s of club speed,
+its loop at dt 0.07 s)::
+
+    >>> launch = impact(club("driver"), 45.0)
+    >>> round(launch.launch_angle_deg, 4), round(launch.ball_speed_mps, 4)
+    (9.2129, 63.9826)
+    >>> flight = fly(golf_ball(launch.omega_radps), launch_state(launch), 0.07, book=True)
+    >>> flight.ticks, round(flight.carry_m, 4)
+    (74, 201.1031)
+
+Copy: this file with ode.py, projectile.py and collision.py (numpy is its only other need).
 """
 
 from __future__ import annotations
@@ -50,7 +60,7 @@ import numpy as np
 
 from .collision import SOLID_SPHERE, Body, contact_impulse
 from .ode import FloatArray
-from .projectile import Drag, F, Projectile, Spin, state
+from .projectile import Drag, F, Projectile, Spin, fly, state  # noqa: F401 (fly: the example)
 
 BALL_MASS = 0.0459
 """kg (the book's)."""

@@ -19,7 +19,12 @@ indexing advances the whole batch in one vectorized call. (For one small
 state numpy's per-call overhead dominates; physics/projectile.py shows how a
 model unrolls the same scheme on Python floats.)
 
-This file depends on numpy only and can be copied into another project.
+Example: one step of ``dq/dt = -q`` from 1 (exactly ``e^-0.1 = 0.904837418``)::
+
+    >>> rk4_step(lambda t, q: -q, 0.0, np.array([1.0]), 0.1)
+    array([0.9048375])
+
+Copy: this file alone (numpy is its only need).
 """
 
 from __future__ import annotations

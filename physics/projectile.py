@@ -38,8 +38,16 @@ Kept as the book has them (some physically dubious, say so when you reuse them):
   another one to :class:`Spin` (the golf ball's comes with physics/golf.py).
 * Spin never decays; there is no vertical wind.
 
-This file depends only on numpy and ``physics/ode.py`` and can be copied
-into another project together with it.
+Example, the book's GolfGame 4 (drag, a 10 m/s tailwind, 300 rad/s of
+backspin, launched at (31, 0, 35) m/s) in its own loop (dt 0.07 s, stopped at
+the first tick below ground)::
+
+    >>> flight = fly(Projectile(drag=Drag(), wind=(10.0, 0.0), spin=Spin()),
+    ...              state((0, 0, 0), (31, 0, 35)), 0.07, book=True)
+    >>> flight.ticks, round(flight.carry_m, 4), round(flight.apex_m, 4)
+    (117, 170.5267, 61.3805)
+
+Copy: this file with ode.py (numpy is its only other need).
 """
 
 from __future__ import annotations

@@ -10,7 +10,12 @@ a mass ``m`` (kg) on a spring of stiffness ``k`` (N/m) with viscous damping
 
 Equilibrium is at ``x_eq = m*G/k`` (-0.4905 m for SpringSimulator's 1 kg on
 20 N/m). The book's RK4Spring (m 1, mu 1.5, k 20, x0 -0.2, dt 0.1) prints
-x(0.1) = -0.2271678 with gravity; its shipped output file was made without.
+x(0.1) = -0.2271678 with gravity; its shipped output file was made without::
+
+    >>> round(float(rk4_step(Spring().rhs, 0.0, np.array([0.0, -0.2]), 0.1)[X]), 7)
+    -0.2271678
+
+Copy: this file with ode.py (numpy is its only other need).
 """
 
 from __future__ import annotations
@@ -20,7 +25,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .ode import FloatArray
+from .ode import FloatArray, rk4_step
+
+__all__ = ["G", "Spring", "V", "X", "rk4_step"]
 
 G = -9.81
 """m/s^2, signed (x is up). The book's value."""

@@ -2,7 +2,12 @@
 
 Exact definitions: 1 mile = 1609.344 m, 1 ft = 0.3048 m, 1 yd = 0.9144 m,
 1 nautical mile = 1852 m, 1 lbm = 0.45359237 kg. One rpm is 2*pi/60 rad/s.
-Each function works on a float or a numpy array.
+Each function works on a float or a numpy array::
+
+    >>> mph_to_mps(100.0)
+    44.704
+
+Copy: this file alone (numpy is its only need).
 """
 
 from __future__ import annotations

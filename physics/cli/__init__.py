@@ -1,0 +1,63 @@
+"""``python -m physics``: a command-line calculator over the models.
+
+One module per subcommand (a public interface: option names and JSON keys stay stable):
+
+* ``projectile``: a chapter 5 ball flight (gravity, drag, wind, spin);
+* ``golf``: chapter 7's club impact and golf-ball flight;
+* ``atmosphere``: the U.S. Standard Atmosphere 1976 (or the book's variant).
+
+A new subcommand is a module with ``add(sub)`` (its options, and ``run``
+set as the default) listed in :data:`COMMANDS`. Bad input prints one line on
+stderr that names the option, and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+
+from . import atmosphere, golf, projectile
+from .common import OneLineParser
+
+__all__ = ["COMMANDS", "OneLineParser", "build_parser", "main"]
+
+COMMANDS = (projectile, golf, atmosphere)
+
+
+def build_parser() -> OneLineParser:
+    parser = OneLineParser(prog="python -m physics",
+                           description="Calculator over the models of Physics for Game"
+                           " Programmers.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for command in COMMANDS:
+        command.add(sub)
+    return parser
+
+
+VECTOR_OPTIONS = ("--v0", "--pos", "--wind", "--spin-axis")
+
+
+def _join_negative_vectors(argv: Sequence[str]) -> list[str]:
+    """Let ``--v0 -31,0,35`` through: argparse would take ``-31,0,35`` for an option."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        word = argv[i]
+        nxt = argv[i + 1] if i + 1 < len(argv) else ""
+        if word in VECTOR_OPTIONS and nxt[:1] == "-" and (nxt[1:2].isdigit() or nxt[1:2] == "."):
+            out.append(f"{word}={nxt}")
+            i += 2
+        else:
+            out.append(word)
+            i += 1
+    return out
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(_join_negative_vectors(sys.argv[1:] if argv is None else argv))
+    if args.command is None:
+        parser.print_help(sys.stderr)
+        return 2
+    result: int = args.run(args, args.parser)
+    return result
