@@ -190,7 +190,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                             check=args.check, update=args.update, size=args.size)
     import pygame
 
-    from .engine import app
+    from .engine import app, launcher
 
     settings: dict[str, object] = {}
     if args.command == "play":
@@ -209,7 +209,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             app.play(GAMES[args.game], seed=args.seed, settings=settings, record=args.record,
                      size=args.size)
         else:
-            app.launcher(GAMES, size=args.size)
+            launcher.launcher(GAMES, size=args.size)
     except pygame.error as exc:
         print(f"python -m games: cannot open a window: {exc}", file=sys.stderr)
         return 1

@@ -42,6 +42,16 @@ def text(surface: pygame.Surface, message: str, pos: tuple[float, float], size: 
     return rect
 
 
+def fit(message: str, size: int, width: int, bold: bool = False) -> str:
+    """``message``, cut with an ellipsis so that it renders within ``width`` px."""
+    f = font(size, bold)
+    if f.size(message)[0] <= width:
+        return message
+    while message and f.size(message + "...")[0] > width:
+        message = message[:-1]
+    return message.rstrip() + "..."
+
+
 def panel_size(lines: Sequence[str], size: int = 17, title: str | None = None) -> tuple[int, int]:
     """Width and height in pixels of the :func:`panel` these lines would make."""
     f = font(size)

@@ -3,6 +3,7 @@ demos and categories, and the command line that sets and lists them."""
 
 from __future__ import annotations
 
+import itertools
 import random
 
 import pytest
@@ -147,3 +148,50 @@ def test_bad_set_is_one_line_and_exit_2(args: list[str], message: str,
     assert exit_.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and message in err[0]
+
+
+def _twenty() -> dict[str, tuple[type, type]]:
+    """Twenty launcher entries in two categories, made of the real games' classes."""
+    out: dict[str, tuple[type, type]] = {}
+    for i in range(20):
+        game_cls, view_cls = list(GAMES.values())[i % len(GAMES)]
+        out[f"{game_cls.name}-{i}"] = (game_cls, view_cls)
+    return out
+
+
+@pytest.mark.parametrize("size", [(800, 600), (1280, 720), (1920, 1080), (640, 400)])
+def test_launcher_with_twenty_games_groups_scrolls_and_never_overlaps(
+        size: tuple[int, int]) -> None:
+    from games.engine import launcher
+
+    games = _twenty()
+    items = launcher.entries(games)
+    categories = [c for c, _ in items]
+    assert categories == sorted(categories, key=categories.index)  # grouped
+    area = launcher.list_area(size)
+    scroll = 0
+    for selected in [*range(20), *reversed(range(20))]:
+        rows, scroll = launcher.layout(size, items, selected, scroll)
+        chosen = [r for r in rows if r.index == selected]
+        assert chosen and area.contains(chosen[0].rect), (selected, chosen)
+        rects = [r.rect for r in rows]
+        for a, b in itertools.pairwise(rects):
+            assert a.bottom <= b.top  # one under the other, no overlap
+        assert all(area.left <= r.left and r.right <= area.right for r in rects)
+    assert scroll == 0  # back at the top
+
+
+def test_launcher_draws_twenty_games_at_800x600() -> None:
+    import numpy as np
+    import pygame
+
+    from games.engine import launcher
+    from games.engine.headless import init_headless
+
+    init_headless()
+    games = _twenty()
+    thumbs = {name: pygame.Surface((256, 144)) for name in games}
+    surface = pygame.Surface((800, 600))
+    scroll = launcher.draw(surface, games, thumbs, 19)
+    assert scroll > 0
+    assert float(np.asarray(pygame.surfarray.array3d(surface), dtype=float).std()) > 10.0

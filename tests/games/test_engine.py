@@ -7,7 +7,7 @@ import numpy as np
 import pygame
 import pytest
 
-from games.engine import app
+from games.engine import app, launcher
 from games.engine import replay as rp
 from games.engine.commands import RESTART, CommandSpec
 from games.engine.game import Game
@@ -135,8 +135,8 @@ def test_every_game_renders_a_non_blank_picture(name: str, tmp_path) -> None:  #
 def test_launcher_renders_a_non_blank_picture() -> None:
     init_headless()
     surface = pygame.Surface((1280, 720))
-    thumbs = {name: app.thumbnail(classes) for name, classes in GAMES.items()}
-    app.draw_launcher(surface, GAMES, thumbs, 0)
+    thumbs = {name: launcher.thumbnail(classes) for name, classes in GAMES.items()}
+    launcher.draw(surface, GAMES, thumbs, 0)
     assert _variance(surface) > 10.0
     for thumb in thumbs.values():
         assert _variance(thumb) > 5.0
@@ -189,7 +189,7 @@ def test_launcher_opens_and_quits_on_escape() -> None:
     pygame.display.init()
     _post_key(pygame.K_DOWN)
     _post_key(pygame.K_ESCAPE)
-    app.launcher(GAMES, size=(800, 600), max_frames=50)
+    launcher.launcher(GAMES, size=(800, 600), max_frames=50)
     pygame.display.quit()
 
 

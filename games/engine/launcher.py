@@ -1,0 +1,208 @@
+"""The launcher: every registered game, grouped by category, in a list that scrolls.
+
+Up/Down (or the mouse, or its wheel) choose, Enter or a click plays, Esc
+quits. Each game shows a thumbnail: its view after its own scripted demo
+(``Game.demo``). The layout is a pure function of the window size, the
+entries and the selection (:func:`layout`), so it is tested at any size.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import pygame
+
+from . import widgets as w
+from .app import GameClasses, open_window, play
+from .commands import Command
+from .loop import Session
+
+TITLE_H = 110
+"""px above the list: the title and its subtitle."""
+FOOTER_H = 40
+HEADER_H = 30
+"""px of a category's header row."""
+MAX_WIDTH = 900
+
+
+@dataclass(frozen=True)
+class Row:
+    """One row of the list: a category header or a game (``index`` into the games)."""
+
+    rect: pygame.Rect
+    kind: str
+    """"header" or "game\""""
+    label: str
+    """the category, or the game's name"""
+    index: int = -1
+
+
+def entries(games: Mapping[str, GameClasses]) -> list[tuple[str, str]]:
+    """``(category, name)`` of every game, grouped by category (in first-seen order)."""
+    order: dict[str, list[str]] = {}
+    for name, (game_cls, _) in games.items():
+        order.setdefault(game_cls.category, []).append(name)
+    return [(category, name) for category, names in order.items() for name in names]
+
+
+def game_row_height(size: tuple[int, int]) -> int:
+    """px of a game's row: about six rows in the window, 56-130 px."""
+    return max(56, min(130, (size[1] - TITLE_H - FOOTER_H) // 6))
+
+
+def list_area(size: tuple[int, int]) -> pygame.Rect:
+    width = min(size[0] - 40, MAX_WIDTH)
+    return pygame.Rect((size[0] - width) // 2, TITLE_H, width, size[1] - TITLE_H - FOOTER_H)
+
+
+def layout(size: tuple[int, int], items: list[tuple[str, str]], selected: int,
+           scroll: int = 0) -> tuple[list[Row], int]:
+    """The rows on screen and the scroll offset (px) that keeps game ``selected`` in view.
+
+    Rows are laid top to bottom from the list area's top, moved up by the
+    scroll; only rows that overlap the area are returned.
+    """
+    area = list_area(size)
+    tall = game_row_height(size)
+    rows: list[Row] = []
+    y = 0
+    category = None
+    for i, (cat, name) in enumerate(items):
+        if cat != category:
+            rows.append(Row(pygame.Rect(area.left, y, area.width, HEADER_H), "header", cat))
+            y += HEADER_H
+            category = cat
+        rows.append(Row(pygame.Rect(area.left, y, area.width, tall - 8), "game", name, i))
+        y += tall
+    total = y
+    chosen = next((r for r in rows if r.index == selected), None)
+    if chosen is not None:
+        # keep the chosen row (and its header, for the first of a group) in view
+        top = chosen.rect.top - (HEADER_H if rows.index(chosen) > 0 and
+                                 rows[rows.index(chosen) - 1].kind == "header" else 0)
+        scroll = min(scroll, top)
+        scroll = max(scroll, chosen.rect.bottom + 8 - area.height)
+    scroll = max(0, min(scroll, max(total - area.height, 0)))
+    shown = []
+    for row in rows:
+        rect = row.rect.move(0, area.top - scroll)
+        if rect.bottom > area.top and rect.top < area.bottom:
+            shown.append(Row(rect, row.kind, row.label, row.index))
+    return shown, scroll
+
+
+def thumbnail(classes: GameClasses, size: tuple[int, int] = (256, 144)) -> pygame.Surface:
+    """A small picture of a game: its view after its scripted demo (``Game.demo``)."""
+    game_cls, view_cls = classes
+    game = game_cls()
+    session = Session(game, 0)
+    script: dict[int, list[Command]] = {}
+    for tick, name, value in game_cls.demo:
+        script.setdefault(tick, []).append((name, value))
+    for tick in range(game_cls.demo_ticks):
+        session.tick(script.get(tick, []))
+    big = pygame.Surface((size[0] * 4, size[1] * 4))
+    view_cls(game).draw(big, 1.0)
+    return pygame.transform.smoothscale(big, size)
+
+
+def draw(surface: pygame.Surface, games: Mapping[str, GameClasses],
+         thumbnails: Mapping[str, pygame.Surface], selected: int, scroll: int = 0) -> int:
+    """Draw the launcher; return the scroll offset used (see :func:`layout`)."""
+    surface.fill((18, 22, 30))
+    width, height = surface.get_size()
+    w.text(surface, "Physics games", (width // 2, 22), 44 if height >= 500 else 32, w.ACCENT,
+           "midtop", True)
+    w.text(surface, "the models of Physics for Game Programmers, played", (width // 2, 74), 18,
+           anchor="midtop")
+    items = entries(games)
+    rows, scroll = layout(surface.get_size(), items, selected, scroll)
+    area = list_area(surface.get_size())
+    clip = surface.get_clip()
+    surface.set_clip(area)
+    for row in rows:
+        if row.kind == "header":
+            w.text(surface, row.label.upper(), (row.rect.left + 4, row.rect.bottom - 6), 16,
+                   (150, 170, 200), "bottomleft", True)
+            continue
+        game_cls = games[row.label][0]
+        rect, chosen = row.rect, row.index == selected
+        pygame.draw.rect(surface, (45, 55, 75) if chosen else (28, 33, 45), rect,
+                         border_radius=8)
+        if chosen:
+            pygame.draw.rect(surface, w.ACCENT, rect, 2, border_radius=8)
+        th = rect.height - 12
+        thumb = thumbnails.get(row.label)
+        if thumb is not None:
+            if thumb.get_height() != th:
+                thumb = pygame.transform.smoothscale(thumb, (round(th * 16 / 9), th))
+            surface.blit(thumb, (rect.left + 6, rect.top + 6))
+        x = rect.left + 18 + round(th * 16 / 9)
+        room = rect.right - x - 10
+        big = rect.height >= 100
+        w.text(surface, w.fit(game_cls.title, 26 if big else 20, room, True), (x, rect.top + 8),
+               26 if big else 20, w.WHITE, bold=True)
+        w.text(surface, w.fit(game_cls.description, 17 if big else 15, room),
+               (x, rect.top + (44 if big else 32)), 17 if big else 15)
+        if rect.height >= 80:
+            w.text(surface, w.fit(f"python -m games play {row.label}", 15, room),
+                   (x, rect.top + (72 if big else 52)), 15, (150, 160, 180))
+    surface.set_clip(clip)
+    total_rows = len(items)
+    if sum(r.kind == "game" for r in rows) < total_rows or scroll > 0:  # more than fits
+        bar = pygame.Rect(area.right + 6, area.top, 4, area.height)  # where the list is
+        pygame.draw.rect(surface, (40, 46, 60), bar, border_radius=2)
+        knob_h = max(20, round(area.height * min(1.0, len(rows) / max(total_rows, 1))))
+        knob_y = area.top + round((area.height - knob_h) * selected / max(total_rows - 1, 1))
+        pygame.draw.rect(surface, (120, 130, 160), (bar.left, knob_y, 4, knob_h),
+                         border_radius=2)
+    w.text(surface, "Up/Down, the wheel or the mouse to choose, Enter or click to play,"
+           " Esc to quit", (width // 2, height - 12), 16, anchor="midbottom")
+    return scroll
+
+
+def launcher(games: Mapping[str, GameClasses], size: tuple[int, int] = (1280, 720),
+             max_frames: int | None = None) -> None:
+    """The window that lists every game; returns when the player quits."""
+    screen = open_window(size, "Physics games")
+    thumbnails = {name: thumbnail(classes) for name, classes in games.items()}
+    names = [name for _, name in entries(games)]
+    selected = scroll = 0
+    clock = pygame.time.Clock()
+    frames = 0
+    while True:
+        clock.tick(60)
+        chosen: str | None = None
+        for event in pygame.event.get():
+            if event.type == pygame.QUIT:
+                return
+            if event.type == pygame.KEYDOWN:
+                key = pygame.key.name(event.key)
+                if key == "escape":
+                    return
+                if key == "up":
+                    selected = (selected - 1) % len(names)
+                elif key == "down":
+                    selected = (selected + 1) % len(names)
+                elif key in ("return", "enter", "space"):
+                    chosen = names[selected]
+            elif event.type == pygame.MOUSEWHEEL:
+                selected = min(max(selected - event.y, 0), len(names) - 1)
+            elif event.type in (pygame.MOUSEMOTION, pygame.MOUSEBUTTONDOWN):
+                rows, _ = layout(screen.get_size(), entries(games), selected, scroll)
+                for row in rows:
+                    if row.kind == "game" and row.rect.collidepoint(event.pos):
+                        selected = row.index
+                        if event.type == pygame.MOUSEBUTTONDOWN and event.button == 1:
+                            chosen = names[row.index]
+        if chosen is not None:
+            if play(games[chosen], from_launcher=True, size=screen.get_size()) == "quit":
+                return
+            pygame.display.set_caption("Physics games")
+        screen = pygame.display.get_surface() or screen
+        scroll = draw(screen, games, thumbnails, selected, scroll)
+        pygame.display.flip()
+        frames += 1
+        if max_frames is not None and frames >= max_frames:
+            return
