@@ -14,7 +14,7 @@ from games.golf.model import CLUB_ORDER, Golf
 from games.registry import lookup
 
 from .conftest import REPLAYS
-from .golfbot import Bot
+from .golfbot import GolfBot
 
 
 def test_golden_hole_played_to_the_cup() -> None:
@@ -135,7 +135,7 @@ def test_ball_never_ends_a_tick_under_the_ground(power: int, club: str, aim: flo
 def test_bot_finishes_the_brook_in_few_strokes() -> None:
     """The game can be won: a bot that tries shots reaches the cup on the par 3."""
     session = Session(Golf.new(), 0)
-    bot = Bot(session)
+    bot = GolfBot(session)
     bot.play_hole()
     session.tick([("swing", None)])
     bot.play_hole()

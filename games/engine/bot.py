@@ -1,0 +1,109 @@
+"""A test bot for any game: it tries command sequences on copies of a session and plays
+the one that scores best, to write golden replays and to drive games in tests.
+
+A *plan* is the commands of consecutive ticks (``[[("swing", None)], [], ...]``).
+The bot knows nothing of any game: a caller gives it candidate plans (or lets
+:func:`random_plans` draw them from the game's command specs), a ``score``
+(lower is better; a goal reached is ``<= goal``) and a ``settle`` test that
+says whether the game is still busy after a plan (a ball in flight), during
+which it ticks with no commands. Every trial runs on a deep copy of the
+session, so the real one only ever plays the chosen plan, and the recorded
+replay holds exactly what was played (``session.to_replay()``).
+
+    bot = Bot(Session(Golf(), 0), settle=lambda g: g.phase in ("flight", "roll"))
+    plan = bot.best(candidates, score=lambda g: g.distance_to_pin, goal=0.0)
+    bot.play(plan)
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import random
+from collections.abc import Callable, Iterable, Iterator
+from typing import Generic, TypeVar
+
+from .commands import Command, CommandSpec
+from .game import Game
+from .loop import Session
+
+G = TypeVar("G", bound=Game)
+Plan = list[list[Command]]
+MAX_SETTLE_TICKS = 100_000
+"""A game still busy after this many idle ticks is reported, not waited for."""
+
+
+class Bot(Generic[G]):
+    """Plays chosen plans on ``session`` after trying candidates on copies of it."""
+
+    def __init__(self, session: Session, settle: Callable[[G], bool] = lambda g: False) -> None:
+        self.session = session
+        self.settle = settle
+
+    @property
+    def game(self) -> G:
+        return self.session.game  # type: ignore[return-value]
+
+    def play(self, plan: Plan, session: Session | None = None) -> None:
+        """Run ``plan`` tick by tick, then idle ticks while the game is busy."""
+        s = session or self.session
+        for commands in plan:
+            s.tick(commands)
+        for _ in range(MAX_SETTLE_TICKS):
+            if not self.settle(s.game):  # type: ignore[arg-type]
+                return
+            s.tick([])
+        raise RuntimeError(f"the game was still busy {MAX_SETTLE_TICKS} ticks after the plan")
+
+    def trial(self, plan: Plan, score: Callable[[G], float]) -> float:
+        """The score ``plan`` would reach, played on a copy of the session."""
+        copied = copy.deepcopy(self.session)
+        self.play(plan, copied)
+        return score(copied.game)  # type: ignore[arg-type]
+
+    def best(self, candidates: Iterable[Plan], score: Callable[[G], float],
+             goal: float = -math.inf) -> Plan:
+        """The candidate with the lowest score (the first of equals), or the first one that
+        reaches ``goal``; ValueError if there are no candidates."""
+        best: tuple[float, Plan] | None = None
+        for plan in candidates:
+            value = self.trial(plan, score)
+            if best is None or value < best[0]:
+                best = (value, plan)
+            if value <= goal:
+                break
+        if best is None:
+            raise ValueError("no candidate plans to choose from")
+        return best[1]
+
+    def pursue(self, candidates: Callable[[G], Iterable[Plan]], score: Callable[[G], float],
+               goal: float, max_steps: int) -> bool:
+        """Play the best of ``candidates(game)`` again and again until ``score <= goal`` or
+        ``max_steps`` plans are played; True if the goal was reached."""
+        for _ in range(max_steps):
+            if score(self.game) <= goal:
+                return True
+            self.play(self.best(candidates(self.game), score, goal))
+        return score(self.game) <= goal
+
+
+def random_command(rng: random.Random, spec: CommandSpec) -> Command:
+    """A valid value for ``spec`` (a press; a hold down or up; a number in its range)."""
+    if spec.kind == "press":
+        return spec.name, None
+    if spec.kind == "hold":
+        return spec.name, rng.random() < 0.5
+    low = spec.low if math.isfinite(spec.low) else -1e3
+    high = spec.high if math.isfinite(spec.high) else 1e3
+    value = rng.uniform(low, high)
+    return spec.name, spec.check(round(value) if spec.integer else value)
+
+
+def random_plans(specs: Iterable[CommandSpec], rng: random.Random, length: int,
+                 count: int, rate: float = 0.2) -> Iterator[Plan]:
+    """``count`` plans of ``length`` ticks, each tick carrying a random command with
+    probability ``rate``: a search for games with no strategy of their own."""
+    pool = list(specs)
+    for _ in range(count):
+        yield [[random_command(rng, rng.choice(pool))] if rng.random() < rate else []
+               for _ in range(length)]

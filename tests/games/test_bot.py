@@ -1,0 +1,49 @@
+"""The engine's generic bot: it reaches goals in games it knows nothing about, and the
+session it plays records a replay that reproduces what it did."""
+
+from __future__ import annotations
+
+import random
+
+from games.engine import replay as rp
+from games.engine.bot import Bot, Plan, random_plans
+from games.engine.loop import Session
+from games.paddle.classic_game import ClassicPaddleGame
+from games.projectile.model import ProjectileRange
+from games.registry import lookup
+
+
+def test_bot_hits_a_range_target_by_trying_aims_on_copies() -> None:
+    session = Session(ProjectileRange({"model": 2}), 3)
+    bot: Bot[ProjectileRange] = Bot(session, settle=lambda g: g.flying)
+
+    def aims(game: ProjectileRange) -> list[Plan]:
+        return [[[("angle", float(a)), ("speed", float(v))], [("fire", None)]]
+                for a in range(20, 61, 5) for v in range(30, 81, 5)]
+
+    def miss(game: ProjectileRange) -> float:
+        shot = game.last_shot
+        return 0.0 if game.holes else (shot.miss_m if shot else 1e9)
+
+    assert bot.pursue(aims, miss, goal=0.0, max_steps=3)
+    assert session.game.holes == [session.game.holes[0]] and session.game.holes[0] <= 3
+    replay = session.to_replay()
+    assert replay.expect is not None
+    assert rp.first_mismatch(replay.expect, rp.run(replay, lookup)) is None
+
+
+def test_bot_returns_the_books_paddle_ball_with_random_plans() -> None:
+    session = Session(ClassicPaddleGame(), 0)
+    bot: Bot[ClassicPaddleGame] = Bot(session)
+    rng = random.Random(4)
+
+    def plans(game: ClassicPaddleGame) -> list[Plan]:
+        return list(random_plans(ClassicPaddleGame.commands, rng, length=40, count=30,
+                                 rate=0.3))
+
+    def to_go(game: ClassicPaddleGame) -> float:
+        returns = sum(1 for e in game.rules.events if e[1] == "paddle")
+        return 2 - returns + (100.0 if game.rules.stopped else 0.0)
+
+    assert bot.pursue(plans, to_go, goal=0.0, max_steps=20)
+    assert not session.game.rules.stopped
