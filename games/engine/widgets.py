@@ -10,7 +10,7 @@ import math
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from functools import cache, lru_cache
+from functools import lru_cache
 
 import pygame
 
@@ -102,15 +102,19 @@ def table(surface: pygame.Surface, rows: Sequence[tuple[str, str]], center: tupl
     return box
 
 
-@cache
-def gradient(size: tuple[int, int], top: Color, bottom: Color) -> pygame.Surface:
-    """A surface of ``size`` shading from ``top`` to ``bottom`` (a sky), cached."""
-    surface = pygame.Surface(size)
-    for y in range(size[1]):
-        f = y / max(size[1] - 1, 1)
-        c = tuple(round(a + (b - a) * f) for a, b in zip(top, bottom, strict=True))
-        pygame.draw.line(surface, c, (0, y), (size[0], y))
-    return surface
+def sky(surface: pygame.Surface, top: Color, bottom: Color, down_to: int | None = None,
+        band: int = 12) -> None:
+    """Shade the surface from ``top`` (row 0) to ``bottom`` (its last row) in bands of
+    ``band`` px, down to row ``down_to`` (default: all of it); a scene that covers the
+    rest (the ground) need not pay for it. About half the cost of blitting a gradient."""
+    height = surface.get_height()
+    end = height if down_to is None else max(0, min(down_to, height))
+    width = surface.get_width()
+    for y in range(0, end, band):
+        f = (y + band / 2) / max(height - 1, 1)
+        c = (round(top[0] + (bottom[0] - top[0]) * f), round(top[1] + (bottom[1] - top[1]) * f),
+             round(top[2] + (bottom[2] - top[2]) * f))
+        surface.fill(c, (0, y, width, min(band, end - y)))
 
 
 def arrow(surface: pygame.Surface, start: tuple[float, float], end: tuple[float, float],
@@ -160,21 +164,26 @@ def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int =
     """
     if not message or fade <= 0:
         return
-    fade = min(fade, 1.0)
-    image = font(scaled(size, surface), True).render(message, True, WHITE)
-    if image.get_width() > surface.get_width() - 40:  # never wider than the window
-        k = (surface.get_width() - 40) / image.get_width()
+    box = _banner_box(message, scaled(size, surface), surface.get_width() - 40)
+    box.set_alpha(round(235 * min(fade, 1.0)))
+    y = surface.get_height() // 4 if top is None else top
+    surface.blit(box, box.get_rect(midtop=(surface.get_width() // 2, y)))
+
+
+@lru_cache(maxsize=32)
+def _banner_box(message: str, size: int, max_width: int) -> pygame.Surface:
+    """The banner's box and text, drawn once per message (faded with surface alpha)."""
+    image = font(size, True).render(message, True, WHITE, PANEL)
+    if image.get_width() > max_width:  # never wider than the window
+        k = max_width / image.get_width()
         image = pygame.transform.smoothscale(image, (max(round(image.get_width() * k), 1),
                                                      max(round(image.get_height() * k), 1)))
     pad = max(8, image.get_height() // 3)
-    box = pygame.Surface((image.get_width() + 2 * pad, image.get_height() + pad),
-                         pygame.SRCALPHA)
-    box.fill((*PANEL, round(235 * fade)))
-    pygame.draw.rect(box, (*ACCENT, round(255 * fade)), box.get_rect(), 2, border_radius=6)
-    image.set_alpha(round(255 * fade))
+    box = pygame.Surface((image.get_width() + 2 * pad, image.get_height() + pad))
+    box.fill(PANEL)
+    pygame.draw.rect(box, ACCENT, box.get_rect(), 2, border_radius=6)
     box.blit(image, (pad, pad // 2))
-    y = surface.get_height() // 4 if top is None else top
-    surface.blit(box, box.get_rect(midtop=(surface.get_width() // 2, y)))
+    return box
 
 
 def draw_trails(surface: pygame.Surface, camera: Camera, ghosts: Sequence[FloatArray],
@@ -215,20 +224,23 @@ class LinePlot:
         self.values.clear()
 
     def draw(self, surface: pygame.Surface, rect: pygame.Rect,
-             color: Color = (120, 220, 140)) -> None:
+             color: Color = (120, 220, 140), series: Sequence[float] | None = None) -> None:
+        """Draw the plot in ``rect``: its own samples, or the newest ``capacity`` of
+        ``series`` (a model's own list, drawn without copying it into the plot)."""
+        values = self.values if series is None else series[-self.capacity:]
         box = pygame.Surface(rect.size, pygame.SRCALPHA)
         box.fill((*PANEL, 190))
         surface.blit(box, rect)
         pygame.draw.rect(surface, (90, 90, 110), rect, 1)
-        latest = f"{self.values[-1]:.1f} {self.unit}" if self.values else "-"
+        latest = f"{values[-1]:.1f} {self.unit}" if values else "-"
         text(surface, f"{self.title}: {latest}", (rect.left + 6, rect.top + 3), 15)
-        if len(self.values) < 2:
+        if len(values) < 2:
             return
-        lo, hi = min(self.values), max(self.values)
+        lo, hi = min(values), max(values)
         if hi - lo < 1e-9:
             lo, hi = lo - 1, hi + 1
         inner = rect.inflate(-12, -26).move(0, 9)
         step = inner.width / (self.capacity - 1)
         pts = [(inner.left + i * step, inner.bottom - (v - lo) / (hi - lo) * inner.height)
-               for i, v in enumerate(self.values)]
+               for i, v in enumerate(values)]
         pygame.draw.lines(surface, color, False, pts, 2)

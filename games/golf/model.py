@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, replace
-from functools import partial
+from functools import lru_cache, partial
 from typing import ClassVar
 
 import numpy as np
@@ -73,9 +73,9 @@ LIE_FACTOR = {"rough": 0.85, "bunker": 0.7}
 PHASES = ("aim", "power", "accuracy", "flight", "roll", "holed", "done")
 CARRY_DT = 0.5
 """s: the step of the flights behind the club table (see Golf.club_table)."""
-_CLUB_TABLES: dict[tuple[str, tuple[float, float], float], dict[str, float]] = {}
 
 
+@lru_cache(maxsize=4096)
 def _full_carry(club: str, lie: str, wind: tuple[float, float], aim_deg: float) -> float:
     """Carry (m) of a full, pure swing with ``club`` from ``lie``, aimed ``aim_deg``."""
     speed = TOP_SPEED[club] * LIE_FACTOR.get(lie, 1.0)
@@ -214,25 +214,23 @@ class Golf(Game):
         return math.hypot(self.hole.pin[0] - self.ball[0], self.hole.pin[1] - self.ball[1])
 
     def expected_carry(self, club: str) -> float:
-        """Carry (m) of a full, pure swing with ``club`` in this hole's wind, on the current aim."""
-        return self.club_table()[club]
+        """Carry (m) of a full, pure swing with ``club`` in this hole's wind, on the current aim
+        (one flight, memoised with the club table's: the HUD asks every frame)."""
+        return _full_carry(club, self.lie, self.wind, round(self.aim_deg, 1))
 
     def club_table(self) -> dict[str, float]:
         """Each club's carry (m) from a full, pure swing in this hole's wind, on the current aim.
 
-        One table per (lie, wind, aim to 0.1 deg), memoised: the HUD asks every
-        frame and the club suggestion once per shot. Each flight takes steps of
+        Each carry is memoised on (club, lie, wind, aim to 0.1 deg) in a bounded
+        cache; the club suggestion asks for the table once per shot. Each flight takes steps of
         CARRY_DT on the float path, keeping only the last two states, and its
         landing is located between them by cubic Hermite interpolation: the
         carry agrees with a dt 0.02 s flight to 2 mm (measured for every club,
         calm and in an 8 m/s wind) at a tenth of the cost, so a table of eight
         clubs (about 1.2 ms here) fits in a tick's 2 ms budget.
         """
-        key = (self.lie, self.wind, round(self.aim_deg, 1))
-        table = _CLUB_TABLES.get(key)
-        if table is None:
-            table = _CLUB_TABLES[key] = {c: _full_carry(c, *key) for c in CLUB_ORDER}
-        return table
+        aim = round(self.aim_deg, 1)
+        return {c: _full_carry(c, self.lie, self.wind, aim) for c in CLUB_ORDER}
 
     def _suggest_club(self) -> str:
         """The shortest club whose full carry reaches the pin; the driver when none does."""

@@ -28,6 +28,12 @@ SOIL = (70, 118, 62)
 FLAG = (230, 60, 60)
 
 
+def _covers(center: tuple[float, float], radius: float, rect: pygame.Rect) -> bool:
+    """True if the circle covers every corner of ``rect`` (so all of it)."""
+    return all(math.hypot(x - center[0], y - center[1]) <= radius
+               for x in (rect.left, rect.right) for y in (rect.top, rect.bottom))
+
+
 class GolfView(View):
     game: Golf
 
@@ -115,12 +121,15 @@ class GolfView(View):
     def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
         g, hole = self.game, self.game.hole
         width, height = surface.get_size()
-        surface.blit(w.gradient((width, height), SKY_TOP, SKY_BOTTOM), (0, 0))
         cam = self._side_camera(surface, ball)
         scale = cam.scale
-        # ground: soil below the profile, then a strip along it coloured by the kind of ground
+        # sky down to the lowest ground on screen; soil below the profile; then a strip along
+        # it coloured by the kind of ground
         profile = self._profile(hole)
         pts = cam.project(profile[:, 0], profile[:, 1])
+        w.sky(surface, SKY_TOP, SKY_BOTTOM, round(max(cam.to_screen(0.0, min(
+            hole.height(cam.world_left), hole.height(cam.world_right),
+            *(z for x, z in hole.profile if cam.world_left <= x <= cam.world_right)))[1], 0)) + 1)
         pygame.draw.polygon(surface, SOIL, [(0, height), (0, pts[0][1]), *pts,
                                             (width, pts[-1][1]), (width, height)])
         stripe = max(6, round(0.6 * scale))
@@ -157,15 +166,20 @@ class GolfView(View):
         """Top view of the green for putting: cup, ball, aim line and the slope."""
         g, hole = self.game, self.game.hole
         width, height = surface.get_size()
-        surface.fill(COLORS["rough"])
         cx, cy, r = hole.green.circle or (hole.pin[0], hole.pin[1], 10.0)
         span_x = abs(ball[0] - hole.pin[0]) + 6.0
         span_y = abs(ball[1] - hole.pin[1]) + 6.0
         mid = ((ball[0] + hole.pin[0]) / 2, (ball[1] + hole.pin[1]) / 2)
         scale = min(width / (span_x * 1.6), height / (span_y * 1.6), 120.0)
         cam = Camera(surface.get_rect(), scale, mid)
-        pygame.draw.circle(surface, COLORS["fairway"], cam.to_screen(cx, cy), (r + 2.0) * scale)
-        pygame.draw.circle(surface, COLORS["green"], cam.to_screen(cx, cy), r * scale)
+        # rough, the fringe, the green: each drawn only if the next does not cover the window
+        center = cam.to_screen(cx, cy)
+        rings = [("rough", math.inf), ("fairway", (r + 2.0) * scale), ("green", r * scale)]
+        first = max(i for i, (_, radius) in enumerate(rings)
+                    if _covers(center, radius, surface.get_rect()))
+        surface.fill(COLORS[rings[first][0]])
+        for name, radius in rings[first + 1:]:
+            pygame.draw.circle(surface, COLORS[name], center, radius)
         for region in hole.regions:
             if region.ground in ("bunker", "water") and region.circle:
                 bx, by, br = region.circle

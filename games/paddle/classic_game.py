@@ -87,7 +87,9 @@ class ClassicPaddleView(View):
         area = surface.get_rect().inflate(-40, -90).move(0, 25)
         cam = Camera.fit(area, 0.0, 0.0, WIDTH, HEIGHT, margin=0.0)
         box = cam.points([(0, 0), (WIDTH, 0), (WIDTH, HEIGHT), (0, HEIGHT)])
-        pygame.draw.polygon(surface, (255, 255, 255), box)
+        left, top = cam.to_screen(0.0, HEIGHT)
+        surface.fill((255, 255, 255), (round(left), round(top), round(WIDTH * cam.scale),
+                                       round(HEIGHT * cam.scale)))
         pygame.draw.lines(surface, (40, 40, 40), False, box[:4], 2)
         x0, y0 = cam.to_screen(PADDLE_FACE - 10, r.paddle_z + PADDLE_HALF)
         pygame.draw.rect(surface, (40, 90, 200),

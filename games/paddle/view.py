@@ -4,6 +4,7 @@ balls, falling power-ups, the HUD, and an overlay of contact normals and impulse
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import pygame
 
@@ -29,6 +30,18 @@ BRICK_COLORS = {1: (90, 170, 230), 2: (240, 180, 70), 3: (230, 90, 90)}
 POWER_COLORS = {"multi": (120, 230, 120), "wide": (230, 230, 120), "sticky": (220, 120, 230)}
 
 
+@lru_cache(maxsize=64)
+def _brick_image(hp: int, power: str | None, size: tuple[int, int]) -> pygame.Surface:
+    """A brick's picture: coloured by its hit points, edged by its power-up; drawn once."""
+    image = pygame.Surface(size)
+    image.fill(BACKGROUND)
+    rect = image.get_rect()
+    pygame.draw.rect(image, BRICK_COLORS.get(hp, (200, 200, 200)), rect, border_radius=3)
+    if power:
+        pygame.draw.rect(image, POWER_COLORS[power], rect, 2, border_radius=3)
+    return image
+
+
 class PaddleView(View):
     game: PaddleGame
     banner_top = 0.4  # below the fourth row of bricks
@@ -36,6 +49,7 @@ class PaddleView(View):
     def __init__(self, game: PaddleGame) -> None:
         super().__init__(game)
         self.camera: Camera | None = None
+        self._bricks: tuple[object, pygame.Surface, tuple[int, int]] | None = None
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
@@ -49,16 +63,8 @@ class PaddleView(View):
         corners = cam.points([(0.0, -0.3), (0.0, HEIGHT), (WIDTH, HEIGHT), (WIDTH, -0.3)])
         pygame.draw.lines(surface, WALL, False, corners, 4)
         px_per_m = cam.scale
-        for brick in g.bricks:
-            if brick.hp <= 0:
-                continue
-            x, y = cam.to_screen(brick.x - BRICK_W / 2, brick.y + BRICK_H / 2)
-            rect = pygame.Rect(round(x), round(y), round(BRICK_W * px_per_m),
-                               round(BRICK_H * px_per_m))
-            pygame.draw.rect(surface, BRICK_COLORS.get(brick.hp, (200, 200, 200)), rect,
-                             border_radius=3)
-            if brick.power:
-                pygame.draw.rect(surface, POWER_COLORS[brick.power], rect, 2, border_radius=3)
+        layer, at = self._brick_layer(cam)
+        surface.blit(layer, at)
         for capsule in g.capsules:
             cx, cy = cam.to_screen(capsule.x, capsule.y)
             rect = pygame.Rect(0, 0, round(0.6 * px_per_m), round(0.3 * px_per_m))
@@ -100,6 +106,27 @@ class PaddleView(View):
 
     def banner_visible(self) -> bool:
         return self.game.phase == "play"
+
+    def _brick_layer(self, cam: Camera) -> tuple[pygame.Surface, tuple[int, int]]:
+        """All the standing bricks in one picture, redrawn only when one of them changes."""
+        g = self.game
+        key = (cam.scale, cam.rect.topleft, cam.center, tuple(b.hp for b in g.bricks),
+               g.level_index)
+        if self._bricks is None or self._bricks[0] != key:
+            px = cam.scale
+            size = (round(BRICK_W * px), round(BRICK_H * px))
+            standing = [b for b in g.bricks if b.hp > 0]
+            spots = [cam.to_screen(b.x - BRICK_W / 2, b.y + BRICK_H / 2) for b in standing]
+            left = round(min((x for x, _ in spots), default=0.0))
+            top = round(min((y for _, y in spots), default=0.0))
+            right = round(max((x for x, _ in spots), default=0.0)) + size[0]
+            bottom = round(max((y for _, y in spots), default=0.0)) + size[1]
+            layer = pygame.Surface((max(right - left, 1), max(bottom - top, 1)))
+            layer.fill(BACKGROUND)
+            layer.fblits([(_brick_image(b.hp, b.power, size), (round(x) - left, round(y) - top))
+                          for b, (x, y) in zip(standing, spots, strict=True)])
+            self._bricks = (key, layer, (left, top))
+        return self._bricks[1], self._bricks[2]
 
     def _hud(self, surface: pygame.Surface, hud_h: int) -> None:
         g = self.game

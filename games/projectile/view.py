@@ -44,8 +44,8 @@ class ProjectileView(View):
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
         width, height = surface.get_size()
-        surface.blit(w.gradient((width, height), SKY_TOP, SKY_BOTTOM), (0, 0))
         ground_px = round(height * 0.82)
+        w.sky(surface, SKY_TOP, SKY_BOTTOM, ground_px)
         right, top = self._extent()
         scene = pygame.Rect(0, 0, width, ground_px)
         scale = min(width / (right + 15.0), ground_px * 0.9 / top)
@@ -83,11 +83,8 @@ class ProjectileView(View):
                             min(160, height // 4))
         self._inset(surface, inset, ball, right)
         if g.speeds:
-            self.plot.values.clear()
-            for v in g.speeds[-self.plot.capacity:]:
-                self.plot.add(v)
             self.plot.draw(surface, pygame.Rect(inset.left, inset.bottom + 8, inset.width,
-                                                min(90, height // 8)))
+                                                min(90, height // 8)), series=g.speeds)
         self._hud(surface, ground_px)
 
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
