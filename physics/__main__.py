@@ -1,4 +1,4 @@
-"""``python -m physics``: see physics/cli.py."""
+"""``python -m physics``: see physics/cli/."""
 
 import sys
 
