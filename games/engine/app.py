@@ -6,6 +6,7 @@ took) and pygame events; it hands the game commands, tick by tick.
 
 from __future__ import annotations
 
+import gc
 import sys
 import time
 from collections.abc import Mapping
@@ -74,7 +75,8 @@ def draw_help(surface: pygame.Surface, game_cls: type[Game]) -> None:
     w.table(surface, rows, center, 18, title=f"{game_cls.title}: keys")
 
 
-def _status(surface: pygame.Surface, loop: FixedLoop) -> None:
+def _status(surface: pygame.Surface, loop: FixedLoop) -> bool:
+    """The pause and speed tags at the top; True if there were any to draw."""
     tags = []
     if loop.paused:
         tags.append("PAUSED (P resumes, O steps)")
@@ -83,6 +85,7 @@ def _status(surface: pygame.Surface, loop: FixedLoop) -> None:
     if tags:
         w.text(surface, "   ".join(tags), (surface.get_width() // 2, 8), 20, w.ACCENT,
                anchor="midtop", bold=True)
+    return bool(tags)
 
 
 def _screenshot(surface: pygame.Surface, game_name: str) -> Path:
@@ -126,6 +129,9 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
     game = game_cls(settings)
     session = Session(game, seed)
     view = view_cls(game)
+    # Everything built so far (modules, fonts, the game) lives for the whole session: take it
+    # out of the cyclic collector's sight, so a full collection is a short pause, not a hitch.
+    gc.freeze()
     screen = (_display() if from_launcher and pygame.display.get_surface()
               else open_window(size, f"{game_cls.title} - physics games"))
     pygame.display.set_caption(f"{game_cls.title} - physics games")
@@ -188,7 +194,8 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
             sounds.play(name)
         screen = _display()
         draw_frame(view, screen, loop.alpha)
-        _status(screen, loop)
+        if _status(screen, loop) or show_help:
+            view.invalidate()  # drawn over the frame: the next one is drawn whole
         if show_help:
             draw_help(screen, game_cls)
         pygame.display.flip()

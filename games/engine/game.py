@@ -210,6 +210,16 @@ class View(ABC):
         """Draw the current state. ``alpha`` in [0, 1] is how far the clock is past the
         last tick, for interpolating between the previous and the current state."""
 
+    def overlaid(self, rects: list[pygame.Rect]) -> None:
+        """The window drew over these rectangles of the last frame (for a view that redraws
+        only what changed: engine/retained.py). Nothing by default."""
+        return
+
+    def invalidate(self) -> None:
+        """The window drew over the frame in ways it does not report (help, pause): the next
+        frame must be drawn whole. Nothing by default."""
+        return
+
     def banner_visible(self) -> bool:
         """False while the view shows the message its own way (a scorecard, an end screen)."""
         return True

@@ -118,18 +118,18 @@ def sky(surface: pygame.Surface, top: Color, bottom: Color, down_to: int | None 
 
 
 def arrow(surface: pygame.Surface, start: tuple[float, float], end: tuple[float, float],
-          color: Color = ACCENT, width: int = 3, head: float = 10.0) -> None:
-    """A straight arrow from ``start`` to ``end`` (screen pixels)."""
+          color: Color = ACCENT, width: int = 3, head: float = 10.0) -> pygame.Rect | None:
+    """A straight arrow from ``start`` to ``end`` (screen pixels); the rectangle it covers."""
     dx, dy = end[0] - start[0], end[1] - start[1]
     length = math.hypot(dx, dy)
     if length < 1.0:
-        return
-    pygame.draw.line(surface, color, start, end, width)
+        return None
+    shaft = pygame.draw.line(surface, color, start, end, width)
     ux, uy = dx / length, dy / length
     h = min(head, length * 0.6)
     left = (end[0] - h * ux + 0.5 * h * uy, end[1] - h * uy - 0.5 * h * ux)
     right = (end[0] - h * ux - 0.5 * h * uy, end[1] - h * uy + 0.5 * h * ux)
-    pygame.draw.polygon(surface, color, [end, left, right])
+    return shaft.union(pygame.draw.polygon(surface, color, [end, left, right]))
 
 
 def power_meter(surface: pygame.Surface, rect: pygame.Rect, fraction: float,
@@ -156,18 +156,18 @@ def scaled(size: int, surface: pygame.Surface) -> int:
 
 
 def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int = 30,
-           top: int | None = None) -> None:
+           top: int | None = None) -> pygame.Rect | None:
     """A centred message in a dark box with a gold edge; ``fade`` in [0, 1] sets its opacity.
 
     White on a near-opaque box, so it stays readable over any scene while it
     fades. ``top`` is the box's top edge in pixels (default: a quarter down).
     """
     if not message or fade <= 0:
-        return
+        return None
     box = _banner_box(message, scaled(size, surface), surface.get_width() - 40)
     box.set_alpha(round(235 * min(fade, 1.0)))
     y = surface.get_height() // 4 if top is None else top
-    surface.blit(box, box.get_rect(midtop=(surface.get_width() // 2, y)))
+    return surface.blit(box, box.get_rect(midtop=(surface.get_width() // 2, y)))
 
 
 @lru_cache(maxsize=32)

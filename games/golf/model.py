@@ -71,7 +71,7 @@ TOP_SPEED = {  # m/s: club-head speed at full power, a game-tuning choice
 LIE_FACTOR = {"rough": 0.85, "bunker": 0.7}
 """Club-head speed lost to a bad lie (game tuning)."""
 PHASES = ("aim", "power", "accuracy", "flight", "roll", "holed", "done")
-CARRY_DT = 0.5
+CARRY_DT = 0.75
 """s: the step of the flights behind the club table (see Golf.club_table)."""
 
 
@@ -225,9 +225,9 @@ class Golf(Game):
         cache; the club suggestion asks for the table once per shot. Each flight takes steps of
         CARRY_DT on the float path, keeping only the last two states, and its
         landing is located between them by cubic Hermite interpolation: the
-        carry agrees with a dt 0.02 s flight to 2 mm (measured for every club,
+        carry agrees with a dt 0.02 s flight to 1 cm (measured for every club,
         calm and in an 8 m/s wind) at a tenth of the cost, so a table of eight
-        clubs (about 1.2 ms here) fits in a tick's 2 ms budget.
+        clubs (about 1 ms here) fits in a tick's 2 ms budget.
         """
         aim = round(self.aim_deg, 1)
         return {c: _full_carry(c, self.lie, self.wind, aim) for c in CLUB_ORDER}

@@ -12,6 +12,7 @@ from games.engine import widgets as w
 from games.engine.camera import Camera
 from games.engine.commands import Command
 from games.engine.game import View
+from games.engine.retained import Retained
 
 from .model import (
     BALL_RADIUS,
@@ -50,34 +51,36 @@ class PaddleView(View):
         super().__init__(game)
         self.camera: Camera | None = None
         self._bricks: tuple[object, pygame.Surface, tuple[int, int]] | None = None
+        self._retained = Retained()
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
-        surface.fill(BACKGROUND)
         width, height = surface.get_size()
         hud_h = 36
         arena = pygame.Rect(0, hud_h, width, height - hud_h)
         cam = Camera.fit(arena, 0.0, -0.3, WIDTH, HEIGHT, margin=0.02)
         self.camera = cam
-        # walls
-        corners = cam.points([(0.0, -0.3), (0.0, HEIGHT), (WIDTH, HEIGHT), (WIDTH, -0.3)])
-        pygame.draw.lines(surface, WALL, False, corners, 4)
         px_per_m = cam.scale
-        layer, at = self._brick_layer(cam)
-        surface.blit(layer, at)
+        # the still part (background, walls, bricks) is painted once per change of bricks;
+        # then only what moves is drawn again, over what it covered last frame
+        still = (cam.scale, cam.center, tuple(b.hp for b in g.bricks), g.level_index)
+        self._retained.begin(surface, still, lambda layer: self._paint_still(layer, cam))
+        drawn: list[pygame.Rect | None] = [pygame.Rect(0, 0, width, hud_h)]
         for capsule in g.capsules:
             cx, cy = cam.to_screen(capsule.x, capsule.y)
             rect = pygame.Rect(0, 0, round(0.6 * px_per_m), round(0.3 * px_per_m))
             rect.center = (round(cx), round(cy))
-            pygame.draw.rect(surface, POWER_COLORS[capsule.kind], rect, border_radius=6)
+            drawn.append(pygame.draw.rect(surface, POWER_COLORS[capsule.kind], rect,
+                                          border_radius=6))
             w.text(surface, capsule.kind[0].upper(), rect.center, 14, w.BLACK, "center", True)
         # paddle, coloured by how much of its speed limit it is using
         p = g.paddle
         x, y = cam.to_screen(p.x - p.width / 2, p.y + PADDLE_HEIGHT / 2)
         fraction = min(math.hypot(p.vx, p.vy) / PADDLE_MAX_SPEED, 1.0)
         color = (round(150 + 100 * fraction), round(200 - 80 * fraction), 220)
-        pygame.draw.rect(surface, color, (x, y, p.width * px_per_m, PADDLE_HEIGHT * px_per_m),
-                         border_radius=5)
+        drawn.append(pygame.draw.rect(surface, color, (x, y, p.width * px_per_m,
+                                                       PADDLE_HEIGHT * px_per_m),
+                                      border_radius=5))
         if g.sticky:
             pygame.draw.rect(surface, POWER_COLORS["sticky"],
                              (x, y, p.width * px_per_m, PADDLE_HEIGHT * px_per_m), 2,
@@ -85,27 +88,42 @@ class PaddleView(View):
         for ball in g.balls:
             bx, by = cam.to_screen(ball.x, ball.y)
             r = max(BALL_RADIUS * px_per_m, 3)
-            pygame.draw.circle(surface, (245, 245, 245), (bx, by), r)
+            drawn.append(pygame.draw.circle(surface, (245, 245, 245), (bx, by), r))
             # a marker line that turns with the ball's spin
-            pygame.draw.line(surface, (220, 60, 60), (bx, by),
-                             (bx + r * math.cos(ball.angle), by - r * math.sin(ball.angle)), 2)
+            drawn.append(pygame.draw.line(surface, (220, 60, 60), (bx, by), (
+                bx + r * math.cos(ball.angle), by - r * math.sin(ball.angle)), 2))
         if g.overlay:
             for c in g.contacts:
                 fade = min(max(1.0 - (g.ticks - c.tick) / 45, 0.0), 1.0)
                 sx, sy = cam.to_screen(c.x, c.y)
                 n = 1.2 * px_per_m
-                w.arrow(surface, (sx, sy), (sx - c.nx * n, sy + c.ny * n),
-                        (round(120 * fade), round(220 * fade), 255), 2, 6)
+                drawn.append(w.arrow(surface, (sx, sy), (sx - c.nx * n, sy + c.ny * n),
+                                     (round(120 * fade), round(220 * fade), 255), 2, 6))
                 k = 2.0 * px_per_m * c.impulse
-                w.arrow(surface, (sx, sy), (sx - c.nx * k, sy + c.ny * k),
-                        (255, round(180 * fade), 60), 3, 8)
+                drawn.append(w.arrow(surface, (sx, sy), (sx - c.nx * k, sy + c.ny * k),
+                                     (255, round(180 * fade), 60), 3, 8))
         self._hud(surface, hud_h)
         if g.phase in ("over", "won"):  # the end screen stays up
-            w.banner(surface, g.message + "   R: play again", 1.0,
-                     top=round(self.banner_top * height))
+            drawn.append(w.banner(surface, g.message + "   R: play again", 1.0,
+                                  top=round(self.banner_top * height)))
+        self._retained.drew(drawn)
+
+    def overlaid(self, rects: list[pygame.Rect]) -> None:
+        self._retained.drew(rects)
+
+    def invalidate(self) -> None:
+        self._retained.invalidate()
 
     def banner_visible(self) -> bool:
         return self.game.phase == "play"
+
+    def _paint_still(self, layer: pygame.Surface, cam: Camera) -> None:
+        """What does not move: the background, the walls and the standing bricks."""
+        layer.fill(BACKGROUND)
+        corners = cam.points([(0.0, -0.3), (0.0, HEIGHT), (WIDTH, HEIGHT), (WIDTH, -0.3)])
+        pygame.draw.lines(layer, WALL, False, corners, 4)
+        bricks, at = self._brick_layer(cam)
+        layer.blit(bricks, at)
 
     def _brick_layer(self, cam: Camera) -> tuple[pygame.Surface, tuple[int, int]]:
         """All the standing bricks in one picture, redrawn only when one of them changes."""

@@ -1,0 +1,63 @@
+"""Drawing only what changed, for a view whose scene is mostly still (a breakout arena).
+
+A window's surface keeps its pixels from one frame to the next. A view that
+uses :class:`Retained` paints its still part (background, walls, bricks)
+once into a layer; each frame it restores from that layer only the rectangles
+that its moving parts (and the window's overlays) covered last frame, then
+draws the moving parts again and reports their rectangles. Anything that
+breaks the assumption (another surface, a new size, a changed still part, an
+overlay the view does not know of) makes the next frame a full one.
+
+A test draws replays both ways and compares every pixel of every frame.
+"""
+
+from __future__ import annotations
+
+import weakref
+from collections.abc import Callable, Hashable, Iterable
+
+import pygame
+
+
+class Retained:
+    """The still layer of one view and the rectangles to restore on the next frame."""
+
+    def __init__(self) -> None:
+        self._layer: pygame.Surface | None = None
+        self._key: Hashable = None
+        self._target: weakref.ref[pygame.Surface] | None = None
+        self._dirty: list[pygame.Rect] = []
+        self._valid = False
+
+    def invalidate(self) -> None:
+        """Someone else drew over the surface: the next frame redraws it all."""
+        self._valid = False
+
+    def begin(self, surface: pygame.Surface, key: Hashable,
+              paint: Callable[[pygame.Surface], None]) -> bool:
+        """Start a frame; return True if it is a full one.
+
+        ``key`` names the still part (it is repainted with ``paint`` when the
+        key or the size changes). A full frame blits the whole layer; an
+        incremental one restores last frame's dirty rectangles from it.
+        """
+        size = surface.get_size()
+        if self._layer is None or self._layer.get_size() != size or self._key != key:
+            self._layer = pygame.Surface(size)
+            paint(self._layer)
+            self._key = key
+            self._valid = False
+        full = not self._valid or self._target is None or self._target() is not surface
+        if full:
+            surface.blit(self._layer, (0, 0))
+        else:
+            for rect in self._dirty:
+                surface.blit(self._layer, rect, rect)
+        self._dirty = []
+        self._target = weakref.ref(surface)
+        self._valid = True
+        return full
+
+    def drew(self, rects: Iterable[pygame.Rect | None]) -> None:
+        """Rectangles drawn this frame (by the view or over it): restored on the next."""
+        self._dirty.extend(r.inflate(2, 2) for r in rects if r is not None and r.width and r.height)
