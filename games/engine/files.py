@@ -17,6 +17,9 @@ def write_with(path: str | Path, write: Callable[[str], None], suffix: str = "")
                                dir=target.parent if str(target.parent) else ".")
     os.close(fd)
     try:
+        # the mode a plain open() would give (mkstemp's is 0600), or the replaced file's
+        mode = target.stat().st_mode & 0o7777 if target.exists() else 0o666 & ~_umask()
+        os.chmod(tmp, mode)
         write(tmp)
         with open(tmp, "rb+") as f:
             os.fsync(f.fileno())
@@ -24,6 +27,12 @@ def write_with(path: str | Path, write: Callable[[str], None], suffix: str = "")
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def write_text(path: str | Path, text: str) -> None:

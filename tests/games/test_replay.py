@@ -218,3 +218,36 @@ def test_unwritable_screenshot_is_one_line_and_exit_2(tmp_path: Path,
     assert status == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "cannot write" in err[0]
+
+
+def test_written_files_are_atomic_and_keep_a_normal_mode(tmp_path: Path) -> None:
+    import os
+
+    from games.engine.files import write_text
+
+    target = tmp_path / "out.json"
+    write_text(target, "one")
+    assert target.read_text() == "one"
+    assert target.stat().st_mode & 0o777 == 0o666 & ~_umask()
+    os.chmod(target, 0o640)
+
+    def boom(tmp: str) -> None:
+        Path(tmp).write_text("half")
+        raise OSError("disk full")
+
+    from games.engine.files import write_with
+
+    with pytest.raises(OSError, match="disk full"):
+        write_with(target, boom)
+    assert target.read_text() == "one"  # the old content survives a failed write
+    assert [p.name for p in tmp_path.iterdir()] == ["out.json"]  # no temporary left
+    write_text(target, "two")
+    assert target.read_text() == "two" and target.stat().st_mode & 0o777 == 0o640
+
+
+def _umask() -> int:
+    import os
+
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
