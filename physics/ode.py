@@ -171,6 +171,8 @@ def locate_crossing(
     q1: FloatArray,
     index: int,
     level: float = 0.0,
+    *,
+    leaving: bool = False,
 ) -> tuple[float, FloatArray]:
     """Time and state at which component ``index`` crosses ``level`` in ``[t0, t1]``.
 
@@ -178,7 +180,9 @@ def locate_crossing(
     samples and their derivatives ``f(t0, q0)``, ``f(t1, q1)`` (not a straight
     line between the samples), then evaluates the whole state there.
     ``q0[index] - level`` and ``q1[index] - level`` must not have the same
-    strict sign. Among several roots the earliest is returned.
+    strict sign. Among several roots the earliest is returned; with
+    ``leaving`` (the component starts *on* the level and moves off it, as a
+    ball launched from the ground) the earliest after ``t0``.
     """
     d0 = q0[index] - level
     d1 = q1[index] - level
@@ -197,19 +201,23 @@ def locate_crossing(
     c1 = m0
     c2 = -3.0 * d0 + 3.0 * d1 - 2.0 * m0 - m1
     c3 = 2.0 * d0 - 2.0 * d1 + m0 + m1
-    s = _earliest_root(c3, c2, c1, c0)
+    s = _earliest_root(c3, c2, c1, c0, leaving)
     t = t0 + s * h
     return t, hermite(t0, q0, dq0, t1, q1, dq1, t)
 
 
-def _earliest_root(c3: float, c2: float, c1: float, c0: float) -> float:
-    """Earliest root in [0, 1] of c3 s^3 + c2 s^2 + c1 s + c0, sign change assumed."""
+def _earliest_root(c3: float, c2: float, c1: float, c0: float, leaving: bool = False) -> float:
+    """Earliest root in [0, 1] of c3 s^3 + c2 s^2 + c1 s + c0, sign change assumed; with
+    ``leaving`` and ``c0 == 0``, the earliest root after 0 (that of c3 s^2 + c2 s + c1)."""
 
     def p(s: float) -> float:
         return ((c3 * s + c2) * s + c1) * s + c0
 
     if c0 == 0.0:
-        return 0.0
+        if not leaving or c1 == 0.0:
+            return 0.0
+        s = _earliest_root(0.0, c3, c2, c1)  # the root of p(s)/s
+        return s if s > 0.0 else 1.0
     # Split [0, 1] at the cubic's turning points so each piece is monotonic,
     # then bisect the first piece whose ends differ in sign.
     edges = [0.0, 1.0]

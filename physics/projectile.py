@@ -59,7 +59,7 @@ from typing import Protocol, TypeVar, overload
 
 import numpy as np
 
-from .ode import FloatArray, Trajectory, integrate, locate_crossing, rk4_step
+from .ode import FloatArray, Trajectory, locate_crossing, rk4_step
 
 G = -9.81
 """Gravitational acceleration along z, m/s^2 (signed: z is up). The book's value."""
@@ -372,14 +372,16 @@ class Flight:
 
     ``landing`` is the state ``[vx, x, vy, y, vz, z]`` at the landing: the
     first sample with ``z <= ground`` in book mode, the located crossing of
-    ``z = ground`` otherwise.
+    ``z = ground`` otherwise. ``trajectory`` holds every sample only when
+    :func:`fly` was asked to keep them (else None: a flight keeps only what
+    its result needs).
     """
 
     ticks: int
     flight_time_s: float
     landing: FloatArray
     apex_m: float
-    trajectory: Trajectory
+    trajectory: Trajectory | None
     book: bool
 
     @property
@@ -399,8 +401,13 @@ class Flight:
         return float(np.sqrt(v @ v))
 
 
+MAX_STEPS = 1_000_000
+"""The most steps :func:`fly` takes (about 6 s of work here): a ball still up then is an error."""
+
+
 def fly(model: Projectile, q0: FloatArray, dt: float, *, book: bool = False,
-        ground: float = 0.0, max_time: float = 3600.0) -> Flight:
+        ground: float = 0.0, max_time: float = 3600.0, max_steps: int = MAX_STEPS,
+        keep_trajectory: bool = False) -> Flight:
     """Fly ``q0`` with fixed steps of ``dt`` s until it comes down to ``z = ground``.
 
     ``book=True`` reproduces the book's GolfGame loop: step, then stop at the
@@ -408,37 +415,56 @@ def fly(model: Projectile, q0: FloatArray, dt: float, *, book: bool = False,
     to a step's fall below ground) and the apex is the highest sample.
     ``book=False`` locates the landing and the apex between samples with
     cubic Hermite interpolation (physics/ode.py), so the carry converges at
-    the integrator's order as ``dt`` shrinks.
+    the integrator's order as ``dt`` shrinks. The landing is found in the
+    step where it happens, whatever ``dt``: a ball launched from the ground
+    that is below it after its first step lands within that step, not at
+    its start.
 
-    Raises ValueError if the ball is still up after ``max_time`` seconds.
+    Only the last two samples are kept (and every sample with
+    ``keep_trajectory``). Time advances by repeated addition of ``dt``, as in
+    the book. Raises ValueError if the ball is still up after ``max_time``
+    seconds or ``max_steps`` steps, or if its state stops being finite.
     """
-    q0 = np.asarray(q0, dtype=np.float64)
-    if q0.shape != (6,):
-        raise ValueError(f"q0 must be one state [vx, x, vy, y, vz, z], got shape {q0.shape}")
+    q = np.asarray(q0, dtype=np.float64)
+    if q.shape != (6,):
+        raise ValueError(f"q0 must be one state [vx, x, vy, y, vz, z], got shape {q.shape}")
     _positive("max_time", max_time, "s")
     if not (dt > 0.0 and math.isfinite(dt)):
         raise ValueError(f"dt must be a finite number > 0 s, got {dt!r}")
-    traj = integrate(model.step, q0, dt, lambda t, q: bool(q[Z] <= ground),
-                     max_steps=max(1, math.ceil(max_time / dt)))
-    if not traj.stopped:
-        raise ValueError(f"the ball did not come down to z = {ground} m within {max_time} s")
-    zs = traj.q[:, Z]
+    if not np.all(np.isfinite(q)):
+        raise ValueError(f"q0 must be finite, got {q.tolist()}")
+    limit = max_steps if max_time / dt >= max_steps else max(1, math.ceil(max_time / dt))
+    times, states = ([0.0], [q]) if keep_trajectory else ([], [])
+    t, prev, t_prev = 0.0, q, 0.0
+    top = float(q[Z])
+    located = -math.inf
+    landed = False
+    steps = 0
+    for steps in range(1, limit + 1):  # noqa: B007 (the count is the result's ticks)
+        t_prev, prev = t, q
+        q = model.step(t, q, dt)
+        t += dt
+        if keep_trajectory:
+            times.append(t)
+            states.append(q)
+        if not math.isfinite(float(q[Z])) or not math.isfinite(float(q[VZ])):
+            raise ValueError(f"the flight's state is no longer finite at t = {t:g} s"
+                             " (a speed, spin or step beyond any physical range)")
+        top = max(top, float(q[Z]))
+        if not book and prev[VZ] > 0.0 >= q[VZ]:
+            _, peak = locate_crossing(model.rhs, t_prev, prev, t, q, VZ, 0.0)
+            located = max(located, float(peak[Z]))
+        if q[Z] <= ground:
+            landed = True
+            break
+    if not landed:
+        why = (f"{max_time:g} s" if limit < max_steps else
+               f"{max_steps:,} steps of {dt:g} s (t = {t:g} s): take a larger step")
+        raise ValueError(f"the ball did not come down to z = {ground:g} m within {why}")
+    trajectory = (Trajectory(np.array(times), np.array(states), True) if keep_trajectory
+                  else None)
     if book:
-        return Flight(traj.steps, float(traj.t[-1]), traj.q[-1], float(zs.max()), traj, True)
-    t_land, landing = locate_crossing(model.rhs, float(traj.t[-2]), traj.q[-2],
-                                      float(traj.t[-1]), traj.q[-1], Z, ground)
-    return Flight(traj.steps, t_land - float(traj.t[0]), landing, _apex(model, traj), traj, False)
-
-
-def _apex(model: Projectile, traj: Trajectory) -> float:
-    """True apex height: refine the highest sample where vz changes sign next to it."""
-    zs = traj.q[:, Z]
-    vz = traj.q[:, VZ]
-    k = int(np.argmax(zs))
-    best = float(zs[k])
-    for i in (k - 1, k):
-        if 0 <= i < len(zs) - 1 and vz[i] > 0.0 >= vz[i + 1]:
-            _, q = locate_crossing(model.rhs, float(traj.t[i]), traj.q[i],
-                                   float(traj.t[i + 1]), traj.q[i + 1], VZ, 0.0)
-            best = max(best, float(q[Z]))
-    return best
+        return Flight(steps, t, q, top, trajectory, True)
+    t_land, landing = locate_crossing(model.rhs, t_prev, prev, t, q, Z, ground,
+                                      leaving=bool(prev[Z] == ground and prev[VZ] > 0.0))
+    return Flight(steps, t_land, landing, max(top, located), trajectory, False)

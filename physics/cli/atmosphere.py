@@ -46,5 +46,5 @@ def run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         ("rho (kg/m^3)", f"{air.density_kgpm3:.6g}"),
         ("a (m/s)", f"{air.speed_of_sound_mps:.3f}"),
         ("mu (Pa s)", f"{air.viscosity_Pas:.5g}"),
-    ], title)
+    ], title, parser, "--altitude")
     return 0

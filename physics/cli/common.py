@@ -17,32 +17,68 @@ FINE_DT = 0.001
 """Default tick without --book, s."""
 
 
+MAX_SHOWN = 60
+"""Characters of a bad value echoed in an error."""
+
+
+def shown(text: object) -> str:
+    """``repr(text)``, cut to a readable length for a one-line error."""
+    r = repr(text)
+    return r if len(r) <= MAX_SHOWN else r[:MAX_SHOWN - 3] + "..."
+
+
 class OneLineParser(argparse.ArgumentParser):
     """argparse with one-line errors (no usage dump) and exit status 2."""
 
     def error(self, message: str) -> NoReturn:
+        if len(message) > 300:  # an echoed value can be huge: keep the line readable
+            message = message[:297] + "..."
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+    def _get_values(self, action: argparse.Action, arg_strings: list[str]) -> object:
+        # `--mass=--` (or `--mass -- ...`) hands an option the argument separator itself
+        if action.option_strings and action.nargs is None and arg_strings in (["--"], []):
+            self.error(f"argument {'/'.join(action.option_strings)}: expected a value, got '--'")
+        return super()._get_values(action, arg_strings)
 
 
 def number(text: str) -> float:
     try:
         value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    except (ValueError, TypeError):
+        raise argparse.ArgumentTypeError(f"expected a number, got {shown(text)}") from None
     if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {shown(text)}")
     return value
 
 
-def bounded(low: float, inclusive: bool, unit: str) -> Callable[[str], float]:
+def bounded(low: float, inclusive: bool, unit: str,
+            high: float = math.inf) -> Callable[[str], float]:
+    """A number ``> low`` (``>= low`` if ``inclusive``) and ``<= high``."""
     def parse(text: str) -> float:
         value = number(text)
         if value < low or (value == low and not inclusive):
             sign = ">=" if inclusive else ">"
-            raise argparse.ArgumentTypeError(f"must be {sign} {low:g}{unit}, got {text!r}")
+            raise argparse.ArgumentTypeError(f"must be {sign} {low:g}{unit}, got {shown(text)}")
+        if value > high:
+            raise argparse.ArgumentTypeError(f"must be <= {high:g}{unit}, got {shown(text)}")
         return value
 
     return parse
+
+
+DT_RANGE = (1e-4, 1.0)
+"""s: the calculator's steps. Below, a flight could take millions of steps (a flight is
+capped at physics.projectile.MAX_STEPS); above, one step is a good part of a flight."""
+
+
+def step(text: str) -> float:
+    """A --dt value, within DT_RANGE."""
+    value = number(text)
+    low, high = DT_RANGE
+    if not low <= value <= high:
+        raise argparse.ArgumentTypeError(f"must be in [{low:g}, {high:g}] s, got {shown(text)}")
+    return value
 
 
 def vector(size: int) -> Callable[[str], tuple[float, ...]]:
@@ -50,7 +86,7 @@ def vector(size: int) -> Callable[[str], tuple[float, ...]]:
         parts = text.split(",")
         if len(parts) != size:
             raise argparse.ArgumentTypeError(
-                f"expected {size} comma-separated numbers, got {text!r}"
+                f"expected {size} comma-separated numbers, got {shown(text)}"
             )
         return tuple(number(p.strip()) for p in parts)
 
@@ -58,9 +94,15 @@ def vector(size: int) -> Callable[[str], tuple[float, ...]]:
 
 
 def emit(args: argparse.Namespace, record: dict[str, object], table: list[tuple[str, str]],
-          title: str) -> None:
+         title: str, parser: argparse.ArgumentParser, blame: str) -> None:
+    """Print the table, or with --json one strict JSON object; a result that is not a
+    finite number is an error naming the option ``blame``, not an Infinity in the output."""
+    for key, value in record.items():
+        if isinstance(value, float) and not math.isfinite(value):
+            parser.error(f"argument {blame}: the result {key} is {value}, not a finite number"
+                         " (the input is beyond the model's range)")
     if args.json:
-        print(json.dumps(record))
+        print(json.dumps(record, allow_nan=False))
         return
     print(title)
     widths = [max(len(h), len(v)) for h, v in table]

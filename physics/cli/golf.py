@@ -6,7 +6,21 @@ import argparse
 
 from .. import golf
 from ..projectile import fly
-from .common import BOOK_DT, FINE_DT, bounded, emit, flight_record, flight_table, how, vector
+from .common import (
+    BOOK_DT,
+    DT_RANGE,
+    FINE_DT,
+    bounded,
+    emit,
+    flight_record,
+    flight_table,
+    how,
+    step,
+    vector,
+)
+
+MAX_CLUB_SPEED = 100.0
+"""m/s: twice the fastest long-drive swings (about 150 mph, 67 m/s)."""
 
 
 def _club(text: str) -> golf.Club:
@@ -23,8 +37,8 @@ def add(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                        + ", ".join(golf.CLUBS) + " (the wedges are not from the book).")
     g.add_argument("--club", type=_club, required=True, metavar="NAME",
                    help="club: " + ", ".join(golf.CLUBS) + " (case-insensitive)")
-    g.add_argument("--speed", type=bounded(0.0, False, " m/s"), required=True, metavar="V",
-                   help="club-head speed, m/s")
+    g.add_argument("--speed", type=bounded(0.0, False, " m/s", MAX_CLUB_SPEED), required=True,
+                   metavar="V", help=f"club-head speed, m/s (at most {MAX_CLUB_SPEED:g})")
     g.add_argument("--wind", type=vector(2), default=(0.0, 0.0), metavar="WX,WY",
                    help="wind over the ground, m/s; +x is a tailwind (default 0,0)")
     g.add_argument("--spin-axis", type=vector(3), default=(0.0, 1.0, 0.0), metavar="RX,RY,RZ",
@@ -33,8 +47,9 @@ def add(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                    help="air density, kg/m^3 (default 1.225)")
     g.add_argument("--spin-model", choices=golf.SPIN_MODELS, default="book",
                    help="book: omega = (5/7) vcn/R as the book; consistent: times mc/(mc+mb)")
-    g.add_argument("--dt", type=bounded(0.0, False, " s"), default=None,
-                   help=f"time step, s (default {BOOK_DT} with --book, else {FINE_DT})")
+    g.add_argument("--dt", type=step, default=None,
+                   help=f"time step, s, in [{DT_RANGE[0]:g}, {DT_RANGE[1]:g}] (default {BOOK_DT}"
+                   f" with --book, else {FINE_DT})")
     g.add_argument("--book", action="store_true",
                    help="the original GolfGame loop: stop at the first tick with z <= 0")
     g.add_argument("--json", action="store_true", help="print one JSON object")
@@ -50,7 +65,7 @@ def run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     try:
         flight = fly(ball, golf.launch_state(launch), dt, book=args.book)
     except ValueError as exc:
-        parser.error(f"argument --speed: {exc}")
+        parser.error(str(exc))
     record: dict[str, object] = {
         "club": args.club.name,
         "club_speed_mps": args.speed,
@@ -75,5 +90,6 @@ def run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                   launch.spin_rpm, launch.launch_angle_deg)
         print("  ".join(widths))
         print("  ".join(f"{v:.4f}".rjust(len(h)) for h, v in zip(widths, values, strict=True)))
-    emit(args, record, flight_table(flight), f"flight, dt {dt:g} s ({how(args.book)})")
+    emit(args, record, flight_table(flight), f"flight, dt {dt:g} s ({how(args.book)})", parser,
+         "--speed")
     return 0

@@ -7,6 +7,7 @@ import argparse
 from ..projectile import Drag, Projectile, Spin, fly, state
 from .common import (
     BOOK_DT,
+    DT_RANGE,
     FINE_DT,
     bounded,
     emit,
@@ -14,6 +15,7 @@ from .common import (
     flight_table,
     how,
     number,
+    step,
     vector,
 )
 
@@ -47,8 +49,9 @@ def add(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     p.add_argument("--omega", type=number, default=300.0, help="spin rate, rad/s (default 300)")
     p.add_argument("--radius", type=bounded(0.0, False, " m"), default=0.02135,
                    help="ball radius for the spin ratio, m (default 0.02135)")
-    p.add_argument("--dt", type=bounded(0.0, False, " s"), default=None,
-                   help=f"time step, s (default {BOOK_DT} with --book, else {FINE_DT})")
+    p.add_argument("--dt", type=step, default=None,
+                   help=f"time step, s, in [{DT_RANGE[0]:g}, {DT_RANGE[1]:g}] (default {BOOK_DT}"
+                   f" with --book, else {FINE_DT})")
     p.add_argument("--book", action="store_true",
                    help="the original program's loop: stop at the first tick with z <= 0,"
                    " no interpolation")
@@ -71,7 +74,7 @@ def run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     try:
         flight = fly(model, state(args.pos, args.v0), dt, book=args.book)
     except ValueError as exc:
-        parser.error(f"argument --v0: {exc}")
+        parser.error(str(exc))
     record: dict[str, object] = {
         "model": args.model,
         "book": args.book,
@@ -79,5 +82,5 @@ def run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         **flight_record(flight),
     }
     title = f"projectile, {args.model} model, dt {dt:g} s ({how(args.book)})"
-    emit(args, record, flight_table(flight), title)
+    emit(args, record, flight_table(flight), title, parser, "--v0")
     return 0

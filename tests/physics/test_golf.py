@@ -122,7 +122,9 @@ def test_golf_lift_law() -> None:
 
 def test_no_spin_no_wind_stays_in_plane_and_tilt_curves_by_its_sign() -> None:
     launch = golf.impact(golf.club("5-iron"), 40.0)
-    straight = fly(golf.golf_ball(launch.omega_radps), golf.launch_state(launch), 0.01)
+    straight = fly(golf.golf_ball(launch.omega_radps), golf.launch_state(launch), 0.01,
+                   keep_trajectory=True)
+    assert straight.trajectory is not None
     assert np.all(straight.trajectory.q[:, [VY, Y]] == 0.0)
     tilt = math.radians(15.0)
     slice_ = fly(golf.golf_ball(launch.omega_radps, spin_axis=(0.0, math.cos(tilt),

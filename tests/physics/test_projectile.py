@@ -114,9 +114,11 @@ def test_carry_converges_as_dt_shrinks() -> None:
 
 
 def test_no_spin_no_wind_stays_in_the_xz_plane() -> None:
-    flight = fly(Projectile(drag=Drag()), state((0, 0, 0), V0), 0.01)
-    assert np.all(flight.trajectory.q[:, [VY, Y]] == 0.0)
-    backspin = fly(Projectile(drag=Drag(), spin=Spin()), state((0, 0, 0), V0), 0.01)
+    flight = fly(Projectile(drag=Drag()), state((0, 0, 0), V0), 0.01, keep_trajectory=True)
+    assert flight.trajectory is not None and np.all(flight.trajectory.q[:, [VY, Y]] == 0.0)
+    backspin = fly(Projectile(drag=Drag(), spin=Spin()), state((0, 0, 0), V0), 0.01,
+                   keep_trajectory=True)
+    assert backspin.trajectory is not None
     assert np.all(backspin.trajectory.q[:, [VY, Y]] == 0.0)
 
 
@@ -159,8 +161,9 @@ def test_custom_lift_law_is_used() -> None:
 
 
 def test_book_apex_is_highest_sample_and_true_apex_is_higher() -> None:
-    book = fly(Projectile(), state((0, 0, 0), V0), BOOK_DT, book=True)
+    book = fly(Projectile(), state((0, 0, 0), V0), BOOK_DT, book=True, keep_trajectory=True)
     true_apex = V0[2] ** 2 / (2 * -G)
+    assert book.trajectory is not None and book.trajectory.steps == book.ticks
     assert book.apex_m == pytest.approx(float(book.trajectory.q[:, Z].max()))
     assert book.apex_m < true_apex
     assert true_apex - book.apex_m < 0.5 * 9.81 * BOOK_DT**2
@@ -206,3 +209,23 @@ def test_launch_from_a_height_lands_at_ground_level() -> None:
     assert flight.landing[VX] < 20.0
     assert flight.landing_speed_mps == pytest.approx(
         math.sqrt(flight.landing[VX] ** 2 + flight.landing[VZ] ** 2))
+
+
+def test_landing_is_found_in_its_step_whatever_the_step() -> None:
+    """A first step that already ends under the ground lands within that step, not at 0."""
+    model = Projectile()
+    exact = 2 * V0[0] * V0[2] / -G  # the gravity-only range from the ground
+    for dt in (0.001, 0.07, 1.0, 5.0, 10.0):
+        flight = fly(model, state((0, 0, 0), V0), dt)
+        assert flight.carry_m == pytest.approx(exact, rel=1e-9), dt
+        assert flight.flight_time_s == pytest.approx(2 * V0[2] / -G, rel=1e-9)
+
+
+def test_a_flight_is_bounded_in_steps_and_finiteness() -> None:
+    with pytest.raises(ValueError, match=r"within 1,000 steps of 0.001 s .*larger step"):
+        fly(Projectile(), state((0, 0, 0), V0), 0.001, max_steps=1000)
+    with pytest.raises(ValueError, match="within 2 s"):
+        fly(Projectile(), state((0, 0, 0), V0), 0.01, max_time=2.0)
+    with pytest.raises(ValueError, match="no longer finite"):
+        fly(Projectile(drag=Drag(), spin=Spin(omega=1e308)), state((0, 0, 0), V0), 0.01)
+    assert fly(Projectile(), state((0, 0, 0), V0), 0.01).trajectory is None  # kept: 2 states
