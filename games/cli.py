@@ -15,13 +15,12 @@ import math
 import os
 import sys
 from collections.abc import Sequence
-from pathlib import Path
 
 from physics.cli import OneLineParser
 
 from .engine import replay as rp
 from .engine.commands import RESTART
-from .engine.files import write_text
+from .engine.files import writable, write_text
 from .engine.game import Game
 from .engine.settings import shown
 from .registry import GAMES, lookup
@@ -115,8 +114,8 @@ def replay_files(files: Sequence[str], *, render: bool = False,
             if update:
                 replay.expect = rp.expect_from(result)
                 write_text(path, replay.dumps())
-        except (OSError, RuntimeError) as exc:  # pygame.error is a RuntimeError
-            print(f"{path}: cannot write: {exc}", file=sys.stderr, flush=True)
+        except (OSError, RuntimeError, ValueError) as exc:  # pygame.error is a RuntimeError
+            print(f"{path}: cannot write: {str(exc)[:200]}", file=sys.stderr, flush=True)
             status = 2
             continue
         if update:
@@ -207,10 +206,9 @@ def _main(argv: Sequence[str] | None = None) -> int:
         except ValueError as exc:
             parser.error(f"argument --set: {exc}")
     if args.command == "play" and args.record:
-        folder = Path(args.record).resolve().parent
-        if not folder.is_dir():
-            print(f"python -m games play: error: argument --record: no folder {folder}",
-                  file=sys.stderr)
+        problem = writable(args.record)
+        if problem:
+            print(f"python -m games play: error: argument --record: {problem}", file=sys.stderr)
             return 2
     try:
         if args.command == "play":

@@ -203,6 +203,21 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
         if max_frames is not None and frames >= max_frames:
             outcome = "quit"
     if record:
-        write_text(record, session.to_replay().dumps())
-        print(f"recorded {session.ticks} ticks to {record}", flush=True)
+        save_recording(session, record)
     return outcome
+
+
+def save_recording(session: Session, record: str) -> Path:
+    """Write the session's replay to ``record``; if that fails (a full disk, a folder gone
+    read-only), to a file in the working directory instead. Say where; return the path."""
+    text = session.to_replay().dumps()
+    try:
+        write_text(record, text)
+        print(f"recorded {session.ticks} ticks to {record}", flush=True)
+        return Path(record)
+    except OSError as exc:
+        rescue = Path(f"{session.game.name}-{time.strftime('%Y%m%d-%H%M%S')}-replay.json")
+        write_text(rescue, text)
+        print(f"could not write {record} ({exc.strerror or exc}); recorded {session.ticks}"
+              f" ticks to {rescue.resolve()} instead", file=sys.stderr, flush=True)
+        return rescue

@@ -19,6 +19,8 @@ import math
 from dataclasses import dataclass
 from typing import Literal
 
+from .settings import shown
+
 Kind = Literal["press", "hold", "value"]
 KINDS: tuple[Kind, ...] = ("press", "hold", "value")
 
@@ -54,22 +56,25 @@ class CommandSpec:
         """Return ``value`` if it fits this command, else raise ValueError saying why."""
         if self.kind == "press":
             if value is not None:
-                raise ValueError(f"command {self.name!r} takes no value (null), got {value!r}")
+                raise ValueError(f"command {self.name!r} takes no value (null), got {shown(value)}")
             return None
         if self.kind == "hold":
             if not isinstance(value, bool):
-                raise ValueError(f"command {self.name!r} takes true or false, got {value!r}")
+                raise ValueError(f"command {self.name!r} takes true or false, got {shown(value)}")
             return value
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise ValueError(f"command {self.name!r} takes a number, got {value!r}")
+            raise ValueError(f"command {self.name!r} takes a number, got {shown(value)}")
+        if isinstance(value, int) and not -2**53 <= value <= 2**53:
+            raise ValueError(f"command {self.name!r} takes a number in [{self.low:g},"
+                             f" {self.high:g}], got an integer too large: {shown(value)}")
         if not math.isfinite(value):
-            raise ValueError(f"command {self.name!r} takes a finite number, got {value!r}")
+            raise ValueError(f"command {self.name!r} takes a finite number, got {shown(value)}")
         if self.integer and not (isinstance(value, int) or float(value).is_integer()):
-            raise ValueError(f"command {self.name!r} takes an integer, got {value!r}")
+            raise ValueError(f"command {self.name!r} takes an integer, got {shown(value)}")
         if not (self.low <= value <= self.high):
             raise ValueError(
                 f"command {self.name!r} takes a value in [{self.low:g}, {self.high:g}],"
-                f" got {value!r}"
+                f" got {shown(value)}"
             )
         return int(value) if self.integer else float(value)
 

@@ -25,15 +25,17 @@ from pathlib import Path
 from typing import Any
 
 from .commands import CommandValue
-from .files import save_image
+from .files import read_text, save_image, strict_json
 from .game import Game, View
 from .loop import Session
+from .settings import shown
 
 FORMAT = "physics-games-replay"
 VERSION = 1
 KEYS = ("format", "version", "game", "seed", "settings", "ticks", "commands", "expect")
 REQUIRED = ("format", "version", "game", "seed", "ticks", "commands")
-MAX_TICKS = 100_000_000
+MAX_GAME_S = 3600.0
+"""The longest replay: one hour of game time (216,000 ticks at 60 Hz)."""
 SUMMARY_RTOL = 1e-9
 """Relative tolerance when comparing float summary values with ``expect``."""
 
@@ -69,26 +71,19 @@ class Replay:
         return out
 
     def dumps(self) -> str:
-        """JSON text: one command per line so diffs of replays stay readable."""
+        """JSON text: one command per line so diffs of replays stay readable. Strict JSON:
+        a NaN or an infinity anywhere is a ValueError, never written."""
         data = self.to_json()
         commands = data.pop("commands")
-        head = json.dumps(data, indent=1)
-        lines = ",\n  ".join(json.dumps(c) for c in commands)
+        head = json.dumps(data, indent=1, allow_nan=False)
+        lines = ",\n  ".join(json.dumps(c, allow_nan=False) for c in commands)
         body = f'"commands": [\n  {lines}\n ]' if commands else '"commands": []'
         return head[:-2] + ",\n " + body + "\n}\n"
 
 
-def _reject_constant(name: str) -> None:
-    raise ValueError(f"{name} is not valid JSON")
-
-
-def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in pairs:
-        if key in out:
-            raise ValueError(f"duplicate key {key!r}")
-        out[key] = value
-    return out
+def max_ticks(game_cls: type[Game]) -> int:
+    """The most ticks a replay of ``game_cls`` may have (MAX_GAME_S of game time)."""
+    return int(MAX_GAME_S / game_cls.dt + 1e-9)
 
 
 def _is_int(value: object) -> bool:
@@ -102,42 +97,41 @@ def parse(text: str, lookup: GameLookup, source: str = "replay") -> Replay:
         return ReplayError(f"{source}: {message}")
 
     try:
-        data = json.loads(text, parse_constant=_reject_constant, object_pairs_hook=_no_duplicates)
-    except json.JSONDecodeError as exc:
-        raise fail(f"not JSON (or truncated): {exc.msg} at line {exc.lineno} column {exc.colno}")\
-            from None
-    except (ValueError, RecursionError) as exc:
-        raise fail(f"not valid JSON: {exc}") from None
+        data = strict_json(text)
+    except ValueError as exc:
+        raise fail(str(exc)) from None
     if not isinstance(data, dict):
         raise fail(f"must be a JSON object, got {type(data).__name__}")
     for key in data:
         if key not in KEYS:
-            raise fail(f"unknown key {key!r} (known: {', '.join(KEYS)})")
+            raise fail(f"unknown key {shown(key)} (known: {', '.join(KEYS)})")
     for key in REQUIRED:
         if key not in data:
-            raise fail(f"missing key {key!r}")
+            raise fail(f"missing key {shown(key)}")
     if data["format"] != FORMAT:
-        raise fail(f"format must be {FORMAT!r}, got {data['format']!r}")
+        raise fail(f"format must be {shown(FORMAT)}, got {shown(data['format'])}")
     if not _is_int(data["version"]) or data["version"] != VERSION:
-        raise fail(f"unsupported version {data['version']!r} (this program reads {VERSION})")
+        raise fail(f"unsupported version {shown(data['version'])} (this program reads {VERSION})")
     name = data["game"]
     classes = lookup(name) if isinstance(name, str) else None
     if classes is None:
-        raise fail(f"unknown game {name!r}")
+        raise fail(f"unknown game {shown(name)}")
     game_cls = classes[0]
     seed = data["seed"]
     if not _is_int(seed) or not 0 <= seed < 2**63:
-        raise fail(f"seed must be an integer in [0, 2^63), got {seed!r}")
+        raise fail(f"seed must be an integer in [0, 2^63), got {shown(seed)}")
     settings = data.get("settings", {})
     if not isinstance(settings, dict):
-        raise fail(f"settings must be an object, got {settings!r}")
+        raise fail(f"settings must be an object, got {shown(settings)}")
     try:
         game_cls.check_settings(settings)  # the specs and the game's own rules, nothing built
     except ValueError as exc:
         raise fail(f"settings: {exc}") from None
     ticks = data["ticks"]
-    if not _is_int(ticks) or not 0 <= ticks <= MAX_TICKS:
-        raise fail(f"ticks must be an integer in [0, {MAX_TICKS}], got {ticks!r}")
+    most = max_ticks(game_cls)
+    if not _is_int(ticks) or not 0 <= ticks <= most:
+        raise fail(f"ticks must be an integer in [0, {most}] (at most {MAX_GAME_S / 60:g} minutes"
+                   f" of game time), got {shown(ticks)}")
     raw = data["commands"]
     if not isinstance(raw, list):
         raise fail(f"commands must be a list, got {type(raw).__name__}")
@@ -146,17 +140,17 @@ def parse(text: str, lookup: GameLookup, source: str = "replay") -> Replay:
     for i, entry in enumerate(raw):
         where = f"commands[{i}]"
         if not isinstance(entry, list) or len(entry) != 3:
-            raise fail(f"{where}: must be [tick, name, value], got {entry!r}")
+            raise fail(f"{where}: must be [tick, name, value], got {shown(entry)}")
         tick, cname, value = entry
         if not _is_int(tick) or tick < 0:
-            raise fail(f"{where}: tick must be an integer >= 0, got {tick!r}")
+            raise fail(f"{where}: tick must be an integer >= 0, got {shown(tick)}")
         if tick < last:
             raise fail(f"{where}: tick {tick} comes after tick {last}; ticks must not decrease")
         if tick >= ticks:
             raise fail(f"{where}: tick {tick} is beyond the replay's {ticks} ticks")
         spec = game_cls.spec(cname) if isinstance(cname, str) else None
         if spec is None:
-            raise fail(f"{where}: unknown command {cname!r} for game {name}")
+            raise fail(f"{where}: unknown command {shown(cname)} for game {name}")
         try:
             checked = spec.check(value)
         except ValueError as exc:
@@ -166,10 +160,10 @@ def parse(text: str, lookup: GameLookup, source: str = "replay") -> Replay:
     expect = data.get("expect")
     if expect is not None:
         if not isinstance(expect, dict):
-            raise fail(f"expect must be an object, got {expect!r}")
+            raise fail(f"expect must be an object, got {shown(expect)}")
         for key in expect:
             if key not in ("summary", "digest"):
-                raise fail(f"expect: unknown key {key!r} (known: summary, digest)")
+                raise fail(f"expect: unknown key {shown(key)} (known: summary, digest)")
         if "summary" in expect and not isinstance(expect["summary"], dict):
             raise fail("expect.summary must be an object")
         if "digest" in expect and not isinstance(expect["digest"], str):
@@ -180,9 +174,9 @@ def parse(text: str, lookup: GameLookup, source: str = "replay") -> Replay:
 def load(path: str | Path, lookup: GameLookup) -> Replay:
     """Read and parse a replay file; ReplayError if it cannot be read or is invalid."""
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ReplayError(f"{path}: cannot read: {exc}") from None
+        text = read_text(path)
+    except ValueError as exc:
+        raise ReplayError(str(exc)) from None
     return parse(text, lookup, str(path))
 
 
@@ -261,9 +255,9 @@ def first_mismatch(expect: Mapping[str, Any], result: RunResult) -> str | None:
         got = result.summary
         for key, want in expect["summary"].items():
             if key not in got:
-                return f"summary.{key}: expected {want!r}, missing from the run"
+                return f"summary.{key}: expected {shown(want)}, missing from the run"
             if not _same(want, got[key]):
-                return f"summary.{key}: expected {want!r}, got {got[key]!r}"
+                return f"summary.{key}: expected {shown(want)}, got {shown(got[key])}"
     if "digest" in expect and expect["digest"] != result.digest:
         return f"digest: expected {expect['digest']}, got {result.digest}"
     return None

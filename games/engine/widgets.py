@@ -173,7 +173,7 @@ def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int =
 @lru_cache(maxsize=32)
 def _banner_box(message: str, size: int, max_width: int) -> pygame.Surface:
     """The banner's box and text, drawn once per message (faded with surface alpha)."""
-    image = font(size, True).render(message, True, WHITE, PANEL)
+    image = font(size, True).render(message, True, WHITE)
     if image.get_width() > max_width:  # never wider than the window
         k = max_width / image.get_width()
         image = pygame.transform.smoothscale(image, (max(round(image.get_width() * k), 1),

@@ -1,0 +1,122 @@
+"""Hostile input to the games' command line and files: one line and exit 2, no traceback,
+no hang, no lost or half-written file."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+import threading
+from pathlib import Path
+
+import pytest
+
+from games.cli import main, replay_files
+from games.engine import replay as rp
+from games.engine.app import save_recording
+from games.engine.loop import Session
+from games.registry import GAMES, lookup
+
+from .conftest import REPLAYS
+
+
+def _one_line(err: str) -> str:
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in err, err[:2000]
+    return lines[0]
+
+
+def _replay_text(**changes: object) -> str:
+    data = json.loads((REPLAYS / "projectile_gravity_hit.json").read_text())
+    data.update(changes)
+    return json.dumps(data)
+
+
+def test_a_fifo_is_refused_at_once(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    fifo = tmp_path / "pipe.json"
+    os.mkfifo(fifo)
+    done: list[int] = []
+    worker = threading.Thread(target=lambda: done.append(replay_files([str(fifo)])), daemon=True)
+    worker.start()
+    worker.join(10.0)
+    assert done == [2], "reading a FIFO hung or did not fail"
+    assert "not a regular file" in _one_line(capsys.readouterr().err)
+
+
+@pytest.mark.parametrize("changes, message", [
+    ({"ticks": 10**8}, "at most 60 minutes of game time"),
+    ({"commands": [[0, "speed", 10**400]]}, "integer too large"),
+    ({"commands": [[0, "aim_up", "x" * 100_000]]}, "takes true or false"),
+    ({"settings": {"model": "y" * 100_000}}, "must be a int"),
+])
+def test_bad_values_are_one_short_line(changes: dict[str, object], message: str,
+                                       tmp_path: Path,
+                                       capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "bad.json"
+    path.write_text(_replay_text(**changes))
+    assert replay_files([str(path)]) == 2
+    line = _one_line(capsys.readouterr().err)
+    assert message in line and len(line) < 400
+
+
+def test_update_never_leaves_half_a_file_when_the_disk_fills(tmp_path: Path) -> None:
+    """A file-size limit makes the write fail half-way: the old replay must survive whole."""
+    path = tmp_path / "golden.json"
+    original = (REPLAYS / "paddle_level_cleared.json").read_text()  # 392 bytes > the limit
+    path.write_text(original)
+    script = textwrap.dedent(f"""
+        import resource, signal, sys
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (256, 256))
+        from games.cli import replay_files
+        sys.exit(replay_files([{str(path)!r}], update=True))
+    """)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          timeout=300, cwd=Path(__file__).resolve().parents[2],
+                          env={**os.environ, "SDL_VIDEODRIVER": "dummy"})
+    assert done.returncode == 2, done.stderr
+    assert "cannot write" in _one_line(done.stderr)
+    assert path.read_text() == original
+    assert [p.name for p in tmp_path.iterdir()] == ["golden.json"]
+
+
+@pytest.mark.parametrize("target", ["folder", "/proc/nope.json", "missing/deeper/x.json"])
+def test_record_target_is_checked_before_the_game_starts(
+        target: str, tmp_path: Path, capsys: pytest.CaptureFixture[str],
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "folder").mkdir()
+    assert main(["play", "projectile", "--record", target]) == 2
+    assert "argument --record" in _one_line(capsys.readouterr().err)
+
+
+def test_a_recording_that_cannot_be_written_is_saved_in_the_working_folder(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
+    monkeypatch.chdir(tmp_path)
+    game_cls, _ = GAMES["projectile"]
+    session = Session(game_cls(), 3)
+    for _ in range(20):
+        session.tick([("fire", None)] if session.ticks == 2 else [])
+    gone = tmp_path / "gone"
+    gone.mkdir()
+    target = gone / "take.json"
+    gone.rmdir()  # the folder disappears while the game is played
+    saved = save_recording(session, str(target))
+    assert saved.parent.resolve() == tmp_path.resolve() and saved.exists()
+    assert str(saved.resolve()) in capsys.readouterr().err
+    replay = rp.load(saved, lookup)
+    assert replay.ticks == 20 and replay.seed == 3
+
+
+def test_paddle_overlay_after_the_game_ends_draws(tmp_path: Path) -> None:
+    """Seed 119, contact overlay on, a launch every 60 ticks until every ball is lost, drawn
+    every tick: the overlay's fading contacts must not outlive the game (invalid colour)."""
+    commands = [[1, "overlay", None]] + [[t, "launch", None] for t in range(60, 9000, 60)]
+    text = json.dumps({"format": rp.FORMAT, "version": rp.VERSION, "game": "paddle",
+                       "seed": 119, "settings": {}, "ticks": 9000, "commands": commands})
+    replay = rp.parse(text, lookup)
+    result = rp.run(replay, lookup, render=True, size=(320, 240))
+    assert result.summary["phase"] == "over"
