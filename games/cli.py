@@ -15,9 +15,11 @@ import math
 import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from physics.cli import OneLineParser
 
+from .engine import assets
 from .engine import replay as rp
 from .engine.commands import RESTART
 from .engine.files import writable, write_text
@@ -49,6 +51,13 @@ def _seed(text: str) -> int:
     return value
 
 
+def _folder(text: str) -> Path:
+    path = Path(text)
+    if not path.is_dir():
+        raise argparse.ArgumentTypeError(f"no folder {shown(text)}")
+    return path
+
+
 def _screenshot(text: str) -> tuple[int, str]:
     tick, sep, path = text.partition(":")
     if not sep or not path or not tick.isdigit():
@@ -61,6 +70,9 @@ def build_parser() -> argparse.ArgumentParser:
                            description="Physics games. Without a command: open the launcher.")
     parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
                         help="window size (default 1280x720)")
+    parser.add_argument("--data", type=_folder, action="append", default=[], metavar="DIR",
+                        help="a folder of your own courses/ and levels/ (NAME.json), used by"
+                        " name like the game's own (repeatable)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     ls = sub.add_parser("list", help="print each game: its name, then a one-line description")
     ls.add_argument("--verbose", "-v", action="store_true",
@@ -181,6 +193,15 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    before = list(assets.USER_DATA)
+    assets.USER_DATA[:] = [*args.data, *before]
+    try:
+        return _run(parser, args)
+    finally:
+        assets.USER_DATA[:] = before
+
+
+def _run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
     if args.command == "list":
         for name, (game_cls, _) in GAMES.items():
             print(f"{name}\t{game_cls.description}")

@@ -19,6 +19,8 @@ from pathlib import Path
 import numpy as np
 import pygame
 
+from .fields import NAME as NAME_PATTERN
+from .fields import plain_name
 from .tones import SAMPLE_RATE, Tone, samples
 
 
@@ -27,9 +29,32 @@ def asset_dir() -> Path:
     return Path(str(importlib.resources.files("games.assets")))
 
 
+USER_DATA: list[Path] = []
+"""Folders of the player's own data files, searched before ``assets/`` (``--data DIR``):
+``DIR/courses/NAME.json``, ``DIR/levels/NAME.json``..."""
+
+
+def data_dirs(folder: str) -> list[Path]:
+    """Where data files of kind ``folder`` ("courses", "levels") are looked for, in order."""
+    return [*(d / folder for d in USER_DATA), asset_dir() / folder]
+
+
 def data_names(folder: str) -> tuple[str, ...]:
-    """The names of the data files (``*.json``) in ``assets/FOLDER``, sorted."""
-    return tuple(sorted(p.stem for p in (asset_dir() / folder).glob("*.json")))
+    """The names of the data files (``*.json``) of kind ``folder``, sorted: the player's
+    (``--data``) and the game's own (``assets/FOLDER``)."""
+    return tuple(sorted({p.stem for d in data_dirs(folder) for p in d.glob("*.json")
+                         if NAME_PATTERN.fullmatch(p.stem)}))
+
+
+def data_file(folder: str, name: str) -> Path:
+    """The file of data ``name`` of kind ``folder`` (the first found); ValueError if there is
+    none or ``name`` is not a plain name."""
+    plain_name(name, f"a {folder[:-1]} name")
+    for d in data_dirs(folder):
+        path = d / f"{name}.json"
+        if path.is_file():
+            return path
+    raise ValueError(f"no {folder[:-1]} {name!r} (known: {', '.join(data_names(folder))})")
 
 
 @cache

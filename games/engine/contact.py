@@ -21,6 +21,8 @@ buoys or a barrier asks this module, with one convention:
   just bounced off it, is free to leave it, and the sweep looks past that wall
   for the first surface the ball *approaches*: a ball in a V between two walls
   stops at the wall it moves toward instead of passing through it.
+* **no direction out**: a circle dead at the centre of a shape it overlaps has
+  no contact normal; up (+y) is chosen.
 * **two surfaces at once** (a corner, a V): the earliest contact wins, and at
   the same ``alpha`` the one approached fastest; :func:`move` then meets the
   other one at ``alpha = 0`` on its next pass, within the same tick.
@@ -187,6 +189,8 @@ def touching(space: pymunk.Space, center: Vec, radius: float,
         if not points:
             continue
         n = -info.contact_point_set.normal  # pymunk's points from the probe toward the shape
+        if not (math.isfinite(n.x) and math.isfinite(n.y)) or (n.x == 0.0 and n.y == 0.0):
+            n = pymunk.Vec2d(0.0, 1.0)  # a circle dead at a shape's centre: out is up (+y)
         normal = surfaces._normal(info.shape, n) if surfaces else (float(n.x), float(n.y))
         kind = surfaces.kinds.get(info.shape, "") if surfaces else ""
         out.append(Touch(normal, -min(p.distance for p in points), info.shape, kind))

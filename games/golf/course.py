@@ -25,14 +25,13 @@ from __future__ import annotations
 
 import bisect
 import itertools
-import json
 import math
 from dataclasses import dataclass
 from functools import cached_property
-from pathlib import Path
-from typing import Any
 
-from games.engine.assets import asset_dir
+from games.engine import fields as f
+from games.engine.assets import data_file
+from games.engine.files import read_json
 from physics.golf import GROUNDS
 
 
@@ -135,73 +134,74 @@ class Course:
         return sum(h.par for h in self.holes)
 
 
-def _number(data: dict[str, Any], key: str, where: str) -> float:
-    value = data.get(key)
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise ValueError(f"{where}.{key} must be a number, got {value!r}")
-    return float(value)
-
-
-def _pair(value: object, where: str, size: int = 2) -> tuple[float, ...]:
-    if (not isinstance(value, list) or len(value) != size
-            or not all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)):
-        raise ValueError(f"{where} must be a list of {size} numbers, got {value!r}")
-    return tuple(float(v) for v in value)
+MAX_COORD = 100_000.0
+"""m: no coordinate of a hole lies farther out than this."""
 
 
 def parse_hole(data: object, where: str) -> Hole:
-    if not isinstance(data, dict):
-        raise ValueError(f"{where} must be an object")
-    name = data.get("name")
-    if not isinstance(name, str):
-        raise ValueError(f"{where}.name must be a string")
-    par = data.get("par")
-    if not isinstance(par, int) or isinstance(par, bool) or not 3 <= par <= 6:
-        raise ValueError(f"{where}.par must be an integer from 3 to 6, got {par!r}")
-    profile_raw = data.get("profile")
-    if not isinstance(profile_raw, list) or len(profile_raw) < 2:
-        raise ValueError(f"{where}.profile must list at least two [x, z] points")
-    profile = tuple(_pair(p, f"{where}.profile[{i}]") for i, p in enumerate(profile_raw))
-    if any(b[0] <= a[0] for a, b in itertools.pairwise(profile)):
-        raise ValueError(f"{where}.profile x values must increase")
+    """One hole of a course file, every field checked; ValueError naming the field."""
+    d = f.obj(data, where, ("name", "par", "profile", "fairway_half_width",
+                            "out_of_bounds_y", "regions", "pin"), ("wind", "green_slope"))
+    name = f.text(d["name"], f"{where}.name")
+    par = int(f.number(d["par"], f"{where}.par", 3, 6, integer=True))
+    points = f.array(d["profile"], f"{where}.profile", 2, 2000)
+    profile = tuple(f.numbers(p, f"{where}.profile[{i}]", 2, -MAX_COORD, MAX_COORD)
+                    for i, p in enumerate(points))
+    for i, (a, b) in enumerate(itertools.pairwise(profile)):
+        if not b[0] > a[0]:
+            raise ValueError(f"{where}.profile[{i + 1}]: x must increase ({b[0]:g} after"
+                             f" {a[0]:g})")
+    half = f.number(d["fairway_half_width"], f"{where}.fairway_half_width", 1.0, 500.0)
+    oob = f.number(d["out_of_bounds_y"], f"{where}.out_of_bounds_y", half, 1000.0)
     regions = []
-    for i, r in enumerate(data.get("regions", [])):
+    for i, raw in enumerate(f.array(d["regions"], f"{where}.regions", 1, 200)):
         rw = f"{where}.regions[{i}]"
-        if not isinstance(r, dict) or r.get("ground") not in GROUNDS:
-            raise ValueError(f"{rw}.ground must be one of {', '.join(GROUNDS)}")
+        r = f.obj(raw, rw, ("ground",), ("x", "circle"))
+        ground = f.choice(r["ground"], f"{rw}.ground", tuple(GROUNDS))
+        if ("x" in r) == ("circle" in r):
+            raise ValueError(f"{rw} needs exactly one of an 'x' band or a 'circle'")
         if "x" in r:
-            regions.append(Region(r["ground"], x_band=_pair(r["x"], f"{rw}.x")))  # type: ignore[arg-type]
-        elif "circle" in r:
-            regions.append(Region(r["ground"], circle=_pair(r["circle"], f"{rw}.circle", 3)))  # type: ignore[arg-type]
+            band = f.numbers(r["x"], f"{rw}.x", 2, -MAX_COORD, MAX_COORD)
+            if not band[0] < band[1]:
+                raise ValueError(f"{rw}.x must run from low to high, got {list(band)}")
+            regions.append(Region(ground, x_band=(band[0], band[1])))
         else:
-            raise ValueError(f"{rw} needs an 'x' band or a 'circle'")
-    hole = Hole(
-        name=name, par=par,
-        wind=_pair(data.get("wind", [0, 0]), f"{where}.wind"),  # type: ignore[arg-type]
-        profile=profile,  # type: ignore[arg-type]
-        fairway_half_width=_number(data, "fairway_half_width", where),
-        out_of_bounds_y=_number(data, "out_of_bounds_y", where),
-        regions=tuple(regions),
-        pin=_pair(data.get("pin"), f"{where}.pin"),  # type: ignore[arg-type]
-        green_slope=_pair(data.get("green_slope", [0, 0]), f"{where}.green_slope"),  # type: ignore[arg-type]
-    )
+            cx, cy, r_m = f.numbers(r["circle"], f"{rw}.circle", 3, -MAX_COORD, MAX_COORD)
+            if not 0.5 <= r_m <= 1000.0:
+                raise ValueError(f"{rw}.circle radius must be in [0.5, 1000] m, got {r_m:g}")
+            regions.append(Region(ground, circle=(cx, cy, r_m)))
+    wind = f.numbers(d.get("wind", [0, 0]), f"{where}.wind", 2, -30.0, 30.0)
+    slope = f.numbers(d.get("green_slope", [0, 0]), f"{where}.green_slope", 2, -0.2, 0.2)
+    pin = f.numbers(d["pin"], f"{where}.pin", 2, -MAX_COORD, MAX_COORD)
+    hole = Hole(name=name, par=par, wind=(wind[0], wind[1]),
+                profile=tuple((x, z) for x, z in profile), fairway_half_width=half,
+                out_of_bounds_y=oob, regions=tuple(regions), pin=(pin[0], pin[1]),
+                green_slope=(slope[0], slope[1]))
     if not any(r.ground == "green" for r in hole.regions):
-        raise ValueError(f"{where} has no green region")
+        raise ValueError(f"{where}.regions: no green")
     if hole.ground_at(*hole.pin) != "green":
         raise ValueError(f"{where}.pin must lie on the green")
-    if not hole.x_min < hole.pin[0] < hole.x_max or not hole.x_min < 0.0:
-        raise ValueError(f"{where}: the profile must run from behind the tee (x < 0) past the pin")
+    if not hole.x_min < 0.0 < hole.pin[0] < hole.x_max:
+        raise ValueError(f"{where}.profile must run from behind the tee (x < 0) past the pin")
+    if abs(hole.pin[1]) >= hole.out_of_bounds_y:
+        raise ValueError(f"{where}.pin is out of bounds (|y| >= out_of_bounds_y)")
     return hole
 
 
+def parse_course(data: object, source: str, name: str) -> Course:
+    """A whole course file's data; ValueError ``"SOURCE: field: problem"``."""
+    try:
+        d = f.obj(data, "course", ("holes",), ("name",))
+        holes = tuple(parse_hole(h, f"holes[{i}]")
+                      for i, h in enumerate(f.array(d["holes"], "holes", 1, 18)))
+        title = f.text(d["name"], "name") if "name" in d else name
+    except ValueError as exc:
+        raise ValueError(f"{source}: {exc}") from None
+    return Course(title, holes)
+
+
 def load_course(name: str) -> Course:
-    """Read ``assets/courses/NAME.json``; ValueError naming what is wrong."""
-    path = Path(asset_dir()) / "courses" / f"{name}.json"
-    if not path.exists():
-        known = ", ".join(sorted(p.stem for p in path.parent.glob("*.json")))
-        raise ValueError(f"no course {name!r} (courses: {known})")
-    data = json.loads(path.read_text(encoding="utf-8"))
-    if not isinstance(data, dict) or not isinstance(data.get("holes"), list) or not data["holes"]:
-        raise ValueError(f"{path}: must be an object with a non-empty 'holes' list")
-    holes = tuple(parse_hole(h, f"{path.name}: holes[{i}]") for i, h in enumerate(data["holes"]))
-    return Course(str(data.get("name", name)), holes)
+    """Read course ``name`` (``--data`` folders, then ``assets/courses``); ValueError naming
+    the file, the field and the problem."""
+    path = data_file("courses", name)
+    return parse_course(read_json(path), path.name, name)

@@ -22,7 +22,6 @@ otherwise bleed its vertical speed away until it shuttles sideways forever).
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -32,9 +31,11 @@ from typing import ClassVar
 import numpy as np
 import pymunk
 
-from games.engine.assets import asset_dir, data_names
+from games.engine import fields
+from games.engine.assets import data_file, data_names
 from games.engine.commands import CommandSpec, CommandValue
 from games.engine.contact import SKIN, Hit, Surfaces, move
+from games.engine.files import read_json
 from games.engine.game import Game, SettingSpec, Tone
 from physics.collision import SOLID_SPHERE, Body, contact_impulse
 
@@ -127,26 +128,41 @@ class Level:
     rows: tuple[str, ...]
 
 
-def load_levels(name: str = "paddle") -> tuple[Level, ...]:
-    """Read ``assets/levels/NAME.json``; ValueError naming what is wrong."""
-    path = asset_dir() / "levels" / f"{name}.json"
-    if not path.exists():
-        known = ", ".join(sorted(p.stem for p in path.parent.glob("*.json")))
-        raise ValueError(f"no level set {name!r} (level sets: {known})")
-    data = json.loads(path.read_text(encoding="utf-8"))
-    levels = []
-    for i, raw in enumerate(data.get("levels", [])):
-        rows = raw.get("rows")
-        if not isinstance(rows, list) or not rows or any(
-                not isinstance(r, str) or len(r) != 13 or set(r) - set(".123MWS") for r in rows):
-            raise ValueError(f"{path.name}: levels[{i}].rows must be strings of 13 of '.123MWS'")
-        speed = raw.get("serve_mps")
-        if not isinstance(speed, int | float) or not 2.0 <= speed <= MAX_BALL_SPEED:
-            raise ValueError(f"{path.name}: levels[{i}].serve_mps must be 2-20 m/s")
-        levels.append(Level(str(raw.get("name", f"Level {i + 1}")), float(speed), tuple(rows)))
-    if not levels:
-        raise ValueError(f"{path.name}: no levels")
+MAX_ROWS = int((BRICK_TOP - BRICK_H / 2 - (PADDLE_BAND[1] + 1.5)) / BRICK_PITCH_Y) + 1
+"""Rows of bricks a level may have: the lowest stays 1.5 m above the paddle's highest reach."""
+
+
+def parse_levels(data: object, source: str) -> tuple[Level, ...]:
+    """A level set's data, every field checked; ValueError ``"SOURCE: field: problem"``."""
+    try:
+        d = fields.obj(data, "level set", ("levels",), ("name",))
+        if "name" in d:
+            fields.text(d["name"], "name")
+        levels = []
+        for i, raw in enumerate(fields.array(d["levels"], "levels", 1, 50)):
+            where = f"levels[{i}]"
+            level = fields.obj(raw, where, ("rows", "serve_mps"), ("name",))
+            rows = fields.array(level["rows"], f"{where}.rows", 1, MAX_ROWS)
+            for k, row in enumerate(rows):
+                if not isinstance(row, str) or len(row) != 13 or set(row) - set(".123MWS"):
+                    raise ValueError(f"{where}.rows[{k}] must be a string of 13 of '.123MWS'"
+                                     f" (. empty, 1-3 hit points, M W S power-ups)")
+            if not any(ch != "." for row in rows for ch in row):
+                raise ValueError(f"{where}.rows has no bricks")
+            speed = fields.number(level["serve_mps"], f"{where}.serve_mps", 2.0, MAX_BALL_SPEED)
+            title = fields.text(level["name"], f"{where}.name") if "name" in level \
+                else f"Level {i + 1}"
+            levels.append(Level(title, speed, tuple(rows)))
+    except ValueError as exc:
+        raise ValueError(f"{source}: {exc}") from None
     return tuple(levels)
+
+
+def load_levels(name: str = "paddle") -> tuple[Level, ...]:
+    """Read level set ``name`` (``--data`` folders, then ``assets/levels``); ValueError naming
+    the file, the field and the problem."""
+    path = data_file("levels", name)
+    return parse_levels(read_json(path), path.name)
 
 
 @dataclass

@@ -158,10 +158,10 @@ def test_course_file_and_errors() -> None:
     assert parse_hole(good, "h").par == 3
     for change, message in (
         ({"par": 9}, "par must be"),
-        ({"profile": [[0, 0]]}, "profile must list"),
+        ({"profile": [[0, 0]]}, "profile must have 2 to 2000 items"),
         ({"profile": [[-10, 0], [-20, 0], [100, 0]]}, "must increase"),
         ({"regions": [{"ground": "lava", "x": [0, 1]}]}, "ground must be one of"),
-        ({"regions": [{"ground": "green"}]}, "needs an 'x' band"),
+        ({"regions": [{"ground": "green"}]}, "needs exactly one of an 'x' band"),
         ({"pin": [10, 0]}, "pin must lie on the green"),
         ({"fairway_half_width": "wide"}, "fairway_half_width must be a number"),
     ):

@@ -120,3 +120,16 @@ def test_paddle_overlay_after_the_game_ends_draws(tmp_path: Path) -> None:
     replay = rp.parse(text, lookup)
     result = rp.run(replay, lookup, render=True, size=(320, 240))
     assert result.summary["phase"] == "over"
+
+
+def test_a_ball_dead_at_the_paddles_centre_is_pushed_up_out_of_it() -> None:
+    from games.paddle.model import BALL_RADIUS, PADDLE_HEIGHT, Ball, PaddleGame
+
+    for vy in (-3.0, 0.0, 3.0):
+        game = PaddleGame.new()
+        game.balls = [Ball(game.paddle.x, game.paddle.y, 0.0, vy)]
+        for _ in range(5):
+            game.step([], game.dt)
+        ball = game.balls[0]
+        assert game.finite()
+        assert ball.y >= game.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS - 1e-9
