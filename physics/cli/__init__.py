@@ -16,6 +16,8 @@ from __future__ import annotations
 import sys
 from collections.abc import Sequence
 
+import numpy as np
+
 from . import atmosphere, golf, projectile
 from .common import OneLineParser
 
@@ -59,5 +61,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.command is None:
         parser.print_help(sys.stderr)
         return 2
-    result: int = args.run(args, args.parser)
+    # Overflow in a hostile input's flight is caught by the finiteness checks, as one line;
+    # numpy's own warnings about it would be more lines on stderr.
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
+        result: int = args.run(args, args.parser)
     return result

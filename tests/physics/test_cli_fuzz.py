@@ -8,6 +8,7 @@ import io
 import json
 import math
 import time
+import warnings
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -30,11 +31,15 @@ ATMOSPHERE = ["--altitude"]
 def _run(argv: list[str]) -> tuple[int, str, str, float]:
     out, err = io.StringIO(), io.StringIO()
     start = time.perf_counter()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), \
+            warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
         try:
             status = main(argv)
         except SystemExit as exc:
             status = exc.code if isinstance(exc.code, int) else 2
+    for w in caught:  # a warning is more lines on a user's stderr
+        err.write(f"warning: {w.message}\n")
     return status, out.getvalue(), err.getvalue(), time.perf_counter() - start
 
 
