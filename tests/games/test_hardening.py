@@ -133,3 +133,32 @@ def test_a_ball_dead_at_the_paddles_centre_is_pushed_up_out_of_it() -> None:
         ball = game.balls[0]
         assert game.finite()
         assert ball.y >= game.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS - 1e-9
+
+
+@pytest.mark.parametrize("argv", [["replay", "x.json", "--size=--"], ["play", "golf", "--seed=--"],
+                                  ["play", "golf", "--set", "course=" + "x" * 10_000],
+                                  ["--data", "nowhere", "list"]])
+def test_bad_games_arguments_are_one_line(argv: list[str],
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exit_:
+        main(argv)
+    assert exit_.value.code == 2
+    assert len(_one_line(capsys.readouterr().err)) < 400
+
+
+def test_overflowing_json_numbers_are_not_finite_values(tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]
+                                                        ) -> None:
+    path = tmp_path / "big.json"
+    text = json.dumps({"format": rp.FORMAT, "version": rp.VERSION, "game": "paddle-classic",
+                       "seed": 0, "settings": {"vx": 1.0}, "ticks": 5, "commands": []})
+    path.write_text(text.replace('"vx": 1.0', '"vx": 1e400'))
+    assert replay_files([str(path)]) == 2
+    assert "must be finite" in _one_line(capsys.readouterr().err)
+
+
+def test_two_screenshots_of_one_tick_are_both_saved(tmp_path: Path) -> None:
+    a, b = tmp_path / "a.png", tmp_path / "b.png"
+    assert replay_files([str(REPLAYS / "paddle_classic_p1.json")],
+                        screenshots=[(10, str(a)), (10, str(b))]) == 0
+    assert a.stat().st_size > 1000 and a.read_bytes() == b.read_bytes()
