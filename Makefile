@@ -13,9 +13,11 @@ $(PY):
 	$(PYTHON) -m venv $(VENV)
 
 # Reinstall only when pyproject.toml changes (the stamp is older than it).
+# PYTHONWARNINGS: setuptools' note about editable installs of a remapped folder (assets/ is
+# installed as games.assets) is not ours to act on; the packages are all declared.
 $(STAMP): pyproject.toml | $(PY)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test,dev]'
+	PYTHONWARNINGS=ignore $(PY) -m pip install --quiet -e '.[test,dev]'
 	touch $@
 
 # Headless: SDL's dummy video and audio drivers.
