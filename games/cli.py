@@ -237,6 +237,9 @@ def _run(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
                      size=args.size)
         else:
             launcher.launcher(GAMES, size=args.size)
+    except app.NoDisplay as exc:
+        print(f"python -m games: {exc}", file=sys.stderr)
+        return 2
     except pygame.error as exc:
         print(f"python -m games: cannot open a window: {exc}", file=sys.stderr)
         return 1

@@ -7,6 +7,7 @@ took) and pygame events; it hands the game commands, tick by tick.
 from __future__ import annotations
 
 import gc
+import os
 import sys
 import time
 from collections.abc import Mapping
@@ -32,6 +33,8 @@ STANDARD_KEYS = (
     ("Esc", "back to the launcher (or quit)"),
 )
 FPS_CAP = 60
+IDLE_WAIT_MS = 250
+"""A paused game or an idle launcher waits this long for an event before looking again."""
 GameClasses = tuple[type[Game], type[View]]
 
 
@@ -108,8 +111,23 @@ def _display() -> pygame.Surface:
     return surface
 
 
+HEADLESS_DRIVERS = ("offscreen", "dummy")
+
+
+class NoDisplay(RuntimeError):
+    """There is no screen to open a window on."""
+
+
 def open_window(size: tuple[int, int], title: str) -> pygame.Surface:
+    """Open the resizable game window; NoDisplay if SDL found no window system and fell
+    back to an offscreen driver that nobody asked for (a window no one would see)."""
     pygame.display.init()  # the mixer starts on its own, in Sounds, if there is audio
+    driver = pygame.display.get_driver()
+    asked = os.environ.get("SDL_VIDEODRIVER", "").lower()
+    if driver in HEADLESS_DRIVERS and driver not in asked:
+        pygame.display.quit()
+        raise NoDisplay(f"no display to open a window on (SDL fell back to its {driver!r}"
+                        " driver); run a replay headless instead: python -m games replay FILE")
     pygame.font.init()
     pygame.display.set_caption(title)
     pygame.display.set_icon(image("icon"))
@@ -153,9 +171,21 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
             print(f"ignored: {exc}", file=sys.stderr, flush=True)
 
     clock.tick()
+    redraw = True
+    last_ticks = -1
     while not outcome:
-        seconds = clock.tick(FPS_CAP) / 1000.0
-        for event in pygame.event.get():
+        if loop.paused and not redraw and session.ticks == last_ticks:
+            # paused and nothing new: sleep until an event instead of redrawing 60 times a second
+            events = [pygame.event.wait(IDLE_WAIT_MS)]
+            events = [e for e in events if e.type != pygame.NOEVENT] + pygame.event.get()
+            clock.tick()
+        else:
+            clock.tick(FPS_CAP)
+            events = pygame.event.get()
+        seconds = clock.get_time() / 1000.0
+        last_ticks = session.ticks
+        redraw = bool(events) or not loop.paused
+        for event in events:
             if event.type == pygame.QUIT:
                 outcome = "quit"
             elif event.type == pygame.KEYDOWN:
@@ -192,13 +222,14 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
             happened += game.events
         for name in happened:
             sounds.play(name)
-        screen = _display()
-        draw_frame(view, screen, loop.alpha)
-        if _status(screen, loop) or show_help:
-            view.invalidate()  # drawn over the frame: the next one is drawn whole
-        if show_help:
-            draw_help(screen, game_cls)
-        pygame.display.flip()
+        if redraw or session.ticks != last_ticks:
+            screen = _display()
+            draw_frame(view, screen, loop.alpha)
+            if _status(screen, loop) or show_help:
+                view.invalidate()  # drawn over the frame: the next one is drawn whole
+            if show_help:
+                draw_help(screen, game_cls)
+            pygame.display.flip()
         frames += 1
         if max_frames is not None and frames >= max_frames:
             outcome = "quit"

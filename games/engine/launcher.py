@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import pygame
 
 from . import widgets as w
-from .app import GameClasses, open_window, play
+from .app import IDLE_WAIT_MS, GameClasses, open_window, play
 from .commands import Command
 from .loop import Session
 
@@ -171,10 +171,17 @@ def launcher(games: Mapping[str, GameClasses], size: tuple[int, int] = (1280, 72
     selected = scroll = 0
     clock = pygame.time.Clock()
     frames = 0
+    redraw = True
     while True:
-        clock.tick(60)
+        if redraw:
+            clock.tick(60)
+            events = pygame.event.get()
+        else:  # nothing changed: sleep until something happens
+            first = pygame.event.wait(IDLE_WAIT_MS)
+            events = ([first] if first.type != pygame.NOEVENT else []) + pygame.event.get()
+        redraw = bool(events)
         chosen: str | None = None
-        for event in pygame.event.get():
+        for event in events:
             if event.type == pygame.QUIT:
                 return
             if event.type == pygame.KEYDOWN:
@@ -200,9 +207,11 @@ def launcher(games: Mapping[str, GameClasses], size: tuple[int, int] = (1280, 72
             if play(games[chosen], from_launcher=True, size=screen.get_size()) == "quit":
                 return
             pygame.display.set_caption("Physics games")
+            redraw = True
         screen = pygame.display.get_surface() or screen
-        scroll = draw(screen, games, thumbnails, selected, scroll)
-        pygame.display.flip()
+        if redraw or frames == 0:
+            scroll = draw(screen, games, thumbnails, selected, scroll)
+            pygame.display.flip()
         frames += 1
         if max_frames is not None and frames >= max_frames:
             return
