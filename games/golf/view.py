@@ -9,7 +9,6 @@ import numpy as np
 import pygame
 
 from games.engine import widgets as w
-from games.engine.assets import font
 from games.engine.camera import Camera
 from games.engine.commands import Command
 from games.engine.game import View
@@ -32,6 +31,14 @@ def _covers(center: tuple[float, float], radius: float, rect: pygame.Rect) -> bo
     """True if the circle covers every corner of ``rect`` (so all of it)."""
     return all(math.hypot(x - center[0], y - center[1]) <= radius
                for x in (rect.left, rect.right) for y in (rect.top, rect.bottom))
+
+
+def _strike(accuracy: float) -> str:
+    """How the swing met the ball: the sweet spot, or early (a slice) or late (a hook)."""
+    if abs(accuracy) < 0.03:
+        return "strike: pure (the sweet spot)"
+    return (f"strike: {'early' if accuracy > 0 else 'late'} by {abs(accuracy):.2f}:"
+            f" {'slice, curves right' if accuracy > 0 else 'hook, curves left'}")
 
 
 class GolfView(View):
@@ -256,6 +263,14 @@ class GolfView(View):
             end = cam.to_screen(ball[0] + aim_len * math.cos(a), ball[1] + aim_len * math.sin(a))
             pygame.draw.line(surface, (250, 240, 150), bpos, end, 1)
         pygame.draw.circle(surface, (255, 255, 255), bpos, 3)
+        wx, wy = g.wind  # the wind, in this view's own sense (x right, +y up)
+        size = math.hypot(wx, wy)
+        if size > 0:
+            cx, cy = rect.left + 28, rect.bottom - 22
+            k = 22.0 / max(size, 2.0)
+            w.arrow(surface, (cx - k * wx / 2, cy + k * wy / 2), (cx + k * wx / 2, cy - k * wy / 2),
+                    (240, 240, 255), 3, 8)
+            w.text(surface, f"{size:.1f} m/s", (cx + 18, cy - 6), 13)
         surface.set_clip(clip)
         pygame.draw.rect(surface, w.WHITE, rect, 1)
         w.text(surface, "top view: click to aim", (rect.left + 4, rect.bottom + 2), 14)
@@ -267,7 +282,7 @@ class GolfView(View):
             f"hole {g.hole_index + 1}/{len(g.course.holes)}: {hole.name}, par {hole.par}",
             f"strokes {g.strokes}   round {sum(g.scores):d} ({self._to_par():+d})",
             f"{g.distance_to_pin:.1f} m to the pin   lie: {g.lie}",
-            f"wind {math.hypot(*g.wind):.1f} m/s",
+            self._wind_line(),
         ]
         if g.club != "putter":
             carry = g.expected_carry(g.club)
@@ -275,23 +290,32 @@ class GolfView(View):
         else:
             lines.append("club Putter")
         rect = w.panel(surface, lines, (10, 10), title=g.course.name)
-        # wind arrow beside its line, in the top-view sense (x right, +y up)
-        wx, wy = g.wind
-        size = math.hypot(wx, wy)
-        if size > 0:
-            line_h = font(17).get_linesize()
-            cx, cy = rect.right + 24, rect.top + 5 + 4.5 * line_h
-            k = 24.0 / max(size, 2.0)
-            w.arrow(surface, (cx - k * wx / 2, cy + k * wy / 2), (cx + k * wx / 2, cy - k * wy / 2),
-                    (240, 240, 255), 3, 8)
         shot = g.last_shot
-        if shot and shot.total_m is not None:
+        if shot and shot.total_m is not None and g.strokes > 0:  # this hole's last shot only
             rows = [f"{shot.club}: ball speed {shot.ball_speed_mps:.1f} m/s"]
             if shot.launch_angle_deg is not None and shot.spin_rpm is not None:
                 rows += [f"launch {shot.launch_angle_deg:.1f} deg, spin {shot.spin_rpm:.0f} rpm",
                          f"carry {shot.carry_m or 0.0:.1f} m, apex {shot.apex_m or 0.0:.1f} m"]
+            if shot.accuracy is not None:
+                rows.append(_strike(shot.accuracy))
             rows.append(f"total {shot.total_m:.1f} m")
             w.panel(surface, rows, (10, rect.bottom + 8), 16, title="last shot")
+
+    def _wind_line(self) -> str:
+        """The wind as the player feels it on this shot: along the aim, and across it."""
+        g = self.game
+        a = math.radians(g.aim_deg)
+        along = g.wind[0] * math.cos(a) + g.wind[1] * math.sin(a)
+        across = -g.wind[0] * math.sin(a) + g.wind[1] * math.cos(a)  # + blows to the left
+        parts = [f"{abs(along):.1f} m/s {'with you' if along >= 0 else 'against you'}"]
+        if abs(across) >= 0.05:
+            parts.append(f"{abs(across):.1f} m/s from the {'right' if across > 0 else 'left'}")
+        return "wind " + ", ".join(parts) + " (arrow: top view)"
+
+    def _after_hole(self) -> str:
+        g = self.game
+        last = g.hole_index + 1 >= len(g.course.holes)
+        return "Space: end the round" if last else "Space: next hole"
 
     def _to_par(self) -> int:
         g = self.game
@@ -321,7 +345,7 @@ class GolfView(View):
         pygame.draw.rect(surface, w.WHITE, bar, 1, border_radius=5)
         hint = {"aim": "Space: start the swing", "power": "Space: set the power",
                 "accuracy": "Space: hit at the green mark", "flight": "", "roll": "",
-                "holed": "Space: next hole", "done": "round over: R plays again"}[g.phase]
+                "holed": self._after_hole(), "done": "round over: R plays again"}[g.phase]
         if g.club == "putter" and g.phase in ("aim", "power"):
             hint = {"aim": "Space: start the putt", "power": "Space: set the pace"}[g.phase]
         top_speed = PUTT_MAX_SPEED if g.club == "putter" else TOP_SPEED[g.club]
@@ -338,7 +362,7 @@ class GolfView(View):
         rows.append(("total", f"{g.course.par:>3}   {sum(g.scores):>5}  ({self._to_par():+d})"))
         rows.append(("", ""))
         rows.append(("", g.message))
-        rows.append(("", "Space: next hole" if g.phase == "holed" else "R: play again"))
+        rows.append(("", self._after_hole() if g.phase == "holed" else "R: play again"))
         w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2), 20,
                 title="Scorecard")
 

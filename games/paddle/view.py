@@ -153,9 +153,10 @@ class PaddleView(View):
         p = g.paddle
         parts = [f"level {g.level_index + 1}/{len(g.levels)}", f"score {g.score}",
                  f"balls left {g.lives}",
-                 f"ball {ball.speed:.1f} m/s, spin {ball.spin:+.0f} rad/s" if ball
+                 f"ball {ball.speed:.1f} m/s, spin {round(ball.spin):+d} rad/s" if ball
                  else "ball held" if g.balls else "no ball in play",
-                 f"paddle {math.hypot(p.vx, p.vy):.1f}/{PADDLE_MAX_SPEED:.0f} m/s"]
+                 f"paddle {math.hypot(p.vx, p.vy) if g.phase == 'play' else 0.0:.1f}"
+                 f"/{PADDLE_MAX_SPEED:.0f} m/s"]
         if g.sticky:
             parts.append(f"sticky x{g.sticky}")
         if g.wide_ticks:
