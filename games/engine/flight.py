@@ -60,6 +60,9 @@ class FlightTracker:
         self.keep = keep
         self.current: Trail | None = None
         self.ghosts: deque[FloatArray] = deque()
+        self.tags: deque[object] = deque()
+        """what each ghost was (a model, a club), for a view to colour and label it"""
+        self.tag: object = None
         self.apex: Point | None = None
         self.landing: Point | None = None
 
@@ -67,10 +70,11 @@ class FlightTracker:
     def flying(self) -> bool:
         return self.current is not None
 
-    def start(self, p: Point) -> None:
-        """A new flight from ``p`` (an unfinished one becomes a ghost first)."""
+    def start(self, p: Point, tag: object = None) -> None:
+        """A new flight from ``p``, of ``tag`` (an unfinished one becomes a ghost first)."""
         self.finish()
         self.current = Trail(p)
+        self.tag = tag
         self.apex = p
         self.landing = None
 
@@ -96,14 +100,17 @@ class FlightTracker:
         """End the current flight: its trail joins the ghosts (the oldest go beyond ``keep``)."""
         if self.current is not None and len(self.current) > 1:
             self.ghosts.append(self.current.points.copy())
+            self.tags.append(self.tag)
             while self.keep is not None and len(self.ghosts) > self.keep:
                 self.ghosts.popleft()
+                self.tags.popleft()
         self.current = None
 
     def clear(self) -> None:
         """Forget the ghosts and any current flight (a new hole, a new target)."""
         self.current = None
         self.ghosts.clear()
+        self.tags.clear()
         self.apex = self.landing = None
 
     def trails(self) -> list[FloatArray]:

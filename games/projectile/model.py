@@ -141,6 +141,8 @@ class ProjectileRange(Game):
         self.shots = 0
         self.holes: list[int] = []
         self.last_shot: RangeShot | None = None
+        self.target_hit = False
+        """the last shot hit: the target stays (with the winning trail) until the next shot"""
         self._launch: dict[str, Any] = {}
         """the launch fields of the shot in the air (RangeShot's first six)"""
         self.flight = FlightTracker(keep=KEEP_TRAILS)
@@ -209,11 +211,15 @@ class ProjectileRange(Game):
             self.speed_mps = value
 
     def _fire(self) -> None:
+        if self.target_hit:  # the winning shot stayed on show until now: a new target
+            self.target_hit = False
+            self.flight.clear()
+            self._new_target()
         self._ball = state((0.0, 0.0, 0.0), self.launch_velocity())
         self._prev_ball = self._ball
         self._flight_t = 0.0
         self._apex = 0.0
-        self.flight.start((0.0, 0.0, 0.0))
+        self.flight.start((0.0, 0.0, 0.0), tag=self.level)
         self.speeds = [self.speed_mps]
         self.say("")  # the last shot's verdict goes when the next ball flies
         self.shots += 1
@@ -266,8 +272,7 @@ class ProjectileRange(Game):
             self.say(f"On target! {self.shots} shot{'s' if self.shots != 1 else ''}")
             self.holes.append(self.shots)
             self.shots = 0
-            self.flight.clear()
-            self._new_target()
+            self.target_hit = True  # the next shot gets a new target; this one stays in view
 
     # --- outcome -----------------------------------------------------------------
     def summary(self) -> dict[str, object]:
@@ -288,4 +293,5 @@ class ProjectileRange(Game):
         return [float(self.ticks), float(self.level), self.angle_deg, self.speed_mps,
                 self.azimuth_deg, self.wind_mps, self.tilt_deg, self.target_m,
                 float(self.shots), float(self.total_shots), float(len(self.holes)),
-                float(self.flying), self._flight_t, self._apex, float(holds), *ball]
+                float(self.flying), self._flight_t, self._apex, float(holds),
+                float(self.target_hit), *ball]

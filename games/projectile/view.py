@@ -19,6 +19,10 @@ GRASS = (60, 130, 60)
 GRASS_DARK = (40, 95, 45)
 TARGET = (230, 80, 70)
 BALL = (250, 250, 250)
+MODEL_COLORS = {1: (110, 150, 235), 2: (240, 150, 60), 3: (120, 215, 110), 4: (225, 110, 210)}
+"""A trail's colour by the model it flew with (1 gravity, 2 drag, 3 wind, 4 spin)."""
+GRAB_PX = 140
+"""A drag to aim starts only this close to the launcher (a click elsewhere does not fire)."""
 
 
 class ProjectileView(View):
@@ -66,7 +70,7 @@ class ProjectileView(View):
             pygame.draw.line(surface, GRASS_DARK, (mx, my), (mx, my + 10), 2)
             w.text(surface, f"{mark} m", (mx, my + 12), 14, anchor="midtop")
         # trails: this target's earlier shots as ghosts, the current one bright
-        w.draw_trails(surface, cam, list(g.flight.ghosts), g.flight.current_points(), (0, 2))
+        self._trails(surface, cam)
         # launcher and aim arrow
         ox, oy = cam.to_screen(0.0, 0.0)
         pygame.draw.circle(surface, (60, 60, 70), (ox, oy), 9)
@@ -86,6 +90,24 @@ class ProjectileView(View):
             self.plot.draw(surface, pygame.Rect(inset.left, inset.bottom + 8, inset.width,
                                                 min(90, height // 8)), series=g.speeds)
         self._hud(surface, ground_px)
+
+    def _trails(self, surface: pygame.Surface, cam: Camera) -> None:
+        """This target's shots, each in its model's colour with its model and carry at its
+        landing, so the models can be compared; the ball in the air in white."""
+        g = self.game
+        for i, (trail, tag) in enumerate(zip(g.flight.ghosts, g.flight.tags, strict=True)):
+            if len(trail) < 2:
+                continue
+            color = MODEL_COLORS.get(tag if isinstance(tag, int) else 0, w.WHITE)
+            pygame.draw.lines(surface, color, False, cam.project(trail[:, 0], trail[:, 2]), 2)
+            x, _, z = trail[-1].tolist()
+            sx, sy = cam.to_screen(x, z)
+            w.text(surface, f"model {tag}: {x:.0f} m", (sx, sy - 8 - 17 * i), 15, color,
+                   "midbottom", True)  # stacked: landings close together stay readable
+        current = g.flight.current_points()
+        if current is not None and len(current) > 1:
+            pygame.draw.lines(surface, w.WHITE, False, cam.project(current[:, 0], current[:, 2]),
+                              2)
 
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
                ball: tuple[float, float, float] | None, right: float) -> None:
@@ -159,7 +181,8 @@ class ProjectileView(View):
             self._dragging = False
             return []
         if event.type == pygame.MOUSEBUTTONDOWN and event.button == 1:
-            self._dragging = True
+            ox, oy = cam.to_screen(0.0, 0.0)
+            self._dragging = math.hypot(event.pos[0] - ox, event.pos[1] - oy) <= GRAB_PX
         if event.type in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEMOTION) and self._dragging:
             ox, oy = cam.to_screen(0.0, 0.0)
             dx, dy = event.pos[0] - ox, oy - event.pos[1]
