@@ -1,7 +1,6 @@
 """Fonts, images and sounds, loaded from ``assets/`` (installed as ``games.assets``).
 
-* Fonts: the first ``assets/fonts/*.ttf`` if there is one, else pygame's
-  bundled default font; cached per size.
+* Fonts: DejaVu Sans (regular and bold) from ``assets/fonts``, cached per size.
 * Images: ``assets/images/NAME.png``, cached.
 * Sounds: each game declares a :class:`~games.engine.tones.Tone` per event
   (``Game.sounds``); they are synthesised at start-up with numpy and played
@@ -57,12 +56,20 @@ def data_file(folder: str, name: str) -> Path:
     raise ValueError(f"no {folder[:-1]} {name!r} (known: {', '.join(data_names(folder))})")
 
 
+FONT = "DejaVuSans.ttf"
+BOLD_FONT = "DejaVuSans-Bold.ttf"
+
+
 @cache
 def font(size: int, bold: bool = False) -> pygame.font.Font:
+    """The game text font (DejaVu Sans from ``assets/fonts``; pygame's default if missing)."""
     if not pygame.font.get_init():
         pygame.font.init()
-    fonts = sorted((asset_dir() / "fonts").glob("*.ttf"))
-    f = pygame.font.Font(str(fonts[0]) if fonts else None, size)
+    folder = asset_dir() / "fonts"
+    path = folder / (BOLD_FONT if bold else FONT)
+    if path.exists():
+        return pygame.font.Font(str(path), size)
+    f = pygame.font.Font(None, size)
     f.set_bold(bold)
     return f
 

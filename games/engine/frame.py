@@ -22,6 +22,7 @@ def banner_fade(age_s: float) -> float:
 
 def draw_frame(view: View, surface: pygame.Surface, alpha: float = 1.0) -> None:
     """Draw ``view``'s game state, then the banner and the help hint on top."""
+    w.set_ui_scale(surface)
     view.draw(surface, alpha)
     game = view.game
     drawn = []
@@ -30,5 +31,5 @@ def draw_frame(view: View, surface: pygame.Surface, alpha: float = 1.0) -> None:
         drawn.append(w.banner(surface, game.message, fade,
                               top=round(view.banner_top * surface.get_height())))
     drawn.append(w.text(surface, HELP_HINT, (surface.get_width() - 8, surface.get_height() - 4),
-                        w.scaled(14, surface), (215, 220, 230), "bottomright"))
+                        14, (215, 220, 230), "bottomright"))
     view.overlaid([r for r in drawn if r is not None])

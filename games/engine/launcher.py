@@ -103,6 +103,7 @@ def thumbnail(classes: GameClasses, size: tuple[int, int] = (256, 144)) -> pygam
     for tick in range(game_cls.demo_ticks):
         session.tick(script.get(tick, []))
     big = pygame.Surface((size[0] * 4, size[1] * 4))
+    w.set_ui_scale(big)
     view_cls(game).draw(big, 1.0)
     return pygame.transform.smoothscale(big, size)
 
@@ -110,6 +111,7 @@ def thumbnail(classes: GameClasses, size: tuple[int, int] = (256, 144)) -> pygam
 def draw(surface: pygame.Surface, games: Mapping[str, GameClasses],
          thumbnails: Mapping[str, pygame.Surface], selected: int, scroll: int = 0) -> int:
     """Draw the launcher; return the scroll offset used (see :func:`layout`)."""
+    w.set_ui_scale(surface)
     surface.fill((18, 22, 30))
     width, height = surface.get_size()
     w.text(surface, "Physics games", (width // 2, 22), 44 if height >= 500 else 32, w.ACCENT,

@@ -150,13 +150,16 @@ class GolfView(View):
             pygame.draw.lines(surface, COLORS[name], False, cam.project(xs, zs), stripe)
         # flag and cup
         px, pz = cam.to_screen(hole.pin[0], hole.height(hole.pin[0]))
-        pygame.draw.line(surface, (235, 235, 235), (px, pz), (px, pz - 50), 2)
-        pygame.draw.polygon(surface, FLAG, [(px, pz - 50), (px + 22, pz - 44), (px, pz - 38)])
+        pole, flag = w.px(50), w.px(22)
+        pygame.draw.line(surface, (235, 235, 235), (px, pz), (px, pz - pole), 2)
+        pygame.draw.polygon(surface, FLAG, [(px, pz - pole), (px + flag, pz - pole + flag * 0.27),
+                                            (px, pz - pole + flag * 0.55)])
         # this hole's earlier shots as ghosts, the current one bright
         w.draw_trails(surface, cam, list(g.flight.ghosts), g.flight.current_points(), (0, 2),
                       ghost_color=(230, 230, 250))
         bx, bz = cam.to_screen(ball[0], ball[2])
-        pygame.draw.circle(surface, (250, 250, 250), (bx, bz - 3), 4)
+        r = w.px(4)
+        pygame.draw.circle(surface, (250, 250, 250), (bx, bz - r + 1), r)
         if g.phase in ("aim", "power", "accuracy") and g.club != "putter":
             loft = math.radians(golf.club(g.club).loft_deg)
             length = 60

@@ -56,7 +56,7 @@ class PaddleView(View):
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
         width, height = surface.get_size()
-        hud_h = 36
+        hud_h = w.px(36)
         arena = pygame.Rect(0, hud_h, width, height - hud_h)
         cam = Camera.fit(arena, 0.0, -0.3, WIDTH, HEIGHT, margin=0.02)
         self.camera = cam
@@ -161,10 +161,12 @@ class PaddleView(View):
             parts.append(f"sticky x{g.sticky}")
         if g.wide_ticks:
             parts.append(f"wide {g.wide_ticks / 60:.0f} s")
-        w.text(surface, "   ".join(parts), (10, hud_h // 2), 18, anchor="midleft")
         hint = "V: contact overlay" + ("   Space: launch" if len(free) < len(g.balls)
-                                                  else "")
-        w.text(surface, hint, (surface.get_width() - 10, hud_h // 2), 15, anchor="midright")
+                                        else "")
+        used = w.text(surface, hint, (surface.get_width() - 10, hud_h // 2), 15,
+                      anchor="midright")
+        status = w.fit("   ".join(parts), 18, used.left - 30)  # never into the hint
+        w.text(surface, status, (10, hud_h // 2), 18, anchor="midleft")
 
     def mouse_commands(self, event: pygame.event.Event,
                        surface: pygame.Surface) -> list[Command]:

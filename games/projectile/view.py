@@ -81,8 +81,8 @@ class ProjectileView(View):
         ball = g.ball_position(alpha)
         if ball is not None:
             bx, bz = cam.to_screen(ball[0], ball[2])
-            pygame.draw.circle(surface, BALL, (bx, bz), 6)
-            pygame.draw.circle(surface, (40, 40, 40), (bx, bz), 6, 1)
+            pygame.draw.circle(surface, BALL, (bx, bz), w.px(6))
+            pygame.draw.circle(surface, (40, 40, 40), (bx, bz), w.px(6), 1)
         inset = pygame.Rect(width - min(360, width // 3) - 12, 12, min(360, width // 3),
                             min(160, height // 4))
         self._inset(surface, inset, ball, right)
