@@ -14,10 +14,19 @@ sends it back faster), restitution per surface, and the Coulomb friction
 impulse that turns the paddle's sideways motion into spin and sideways
 velocity, and a spinning ball's contact velocity into "english" off a wall.
 
+Geometry that steers: the paddle's top is an arc whose ends are tilted 20
+degrees, so where the ball meets it sets the line of action of the impulse (a
+still paddle sends a ball met near an end off toward that side), and each half
+of the ceiling slopes 2 degrees down toward its side wall, so a ball sent
+straight up comes back a little askew and a vertical loop in an empty column
+dies out instead of freezing the score.
+
 Game rules on top (not physics, and said so): the ball's speed is raised to
-a floor that grows 2 % per paddle hit and capped at 20 m/s, and after any
-hit a ball is kept from going nearly flat (friction at the side walls would
-otherwise bleed its vertical speed away until it shuttles sideways forever).
+a floor that grows per paddle hit up to a cap, by the ``difficulty`` setting
+(easy 0.5 % to 12 m/s, normal 1 % to 16 m/s, hard 2 % to 20 m/s), and after
+any hit a ball is kept from going nearly flat (friction at the side walls
+would otherwise bleed its vertical speed away until it shuttles sideways
+forever).
 """
 
 from __future__ import annotations
@@ -50,7 +59,18 @@ PADDLE_BAND = (0.6, 1.8)
 """Heights (m) the paddle's centre may move between."""
 PADDLE_MAX_SPEED = 14.0
 MAX_BALL_SPEED = 20.0
-SPEED_UP = 1.02
+"""m/s: no ball is ever faster (the hardest difficulty's floor reaches it)."""
+DIFFICULTY = {"easy": (1.005, 12.0), "normal": (1.01, 16.0), "hard": (1.02, MAX_BALL_SPEED)}
+"""The speed floor's growth per paddle hit and its cap (m/s), by difficulty (game rules).
+On "normal" the floor climbs from a 7 m/s serve to 16 m/s over about 80 paddle hits."""
+FACE_TILT_DEG = 20.0
+"""The paddle's top is an arc: at its ends the face (and so the contact normal) is tilted
+this much toward the end, so where the ball meets the paddle steers its bounce."""
+FACE_SEGMENTS = 12
+"""Straight pieces of the arc in the pymunk shape (the normal itself is the arc's)."""
+CEILING_TILT_DEG = 2.0
+"""Each half of the ceiling slopes down toward its side wall by this much, so a ball going
+straight up comes back a little askew and a vertical loop in an empty column dies out."""
 MIN_UPWARD = 0.3
 """A ball leaving the paddle keeps at least this fraction of its speed upward (game rule)."""
 MIN_VERTICAL = 0.2
@@ -165,6 +185,29 @@ def load_levels(name: str = "paddle") -> tuple[Level, ...]:
     return parse_levels(read_json(path), path.name)
 
 
+def face_radius(width: float) -> float:
+    """m: the radius of the arc of a paddle ``width`` wide whose ends tilt FACE_TILT_DEG."""
+    return width / 2 / math.sin(math.radians(FACE_TILT_DEG))
+
+
+def face_normal(offset: float, width: float) -> tuple[float, float]:
+    """The outward unit normal of the paddle's top arc ``offset`` m from its centre."""
+    r = face_radius(width)
+    u = min(max(offset / r, -1.0), 1.0)
+    return (u, math.sqrt(1.0 - u * u))
+
+
+def paddle_poly(body: pymunk.Body, width: float) -> pymunk.Poly:
+    """The paddle: flat below, its top an arc through its top corners' height at the middle
+    (the ends PADDLE_HEIGHT/2 - sagitta above the centre), FACE_SEGMENTS pieces."""
+    r = face_radius(width)
+    half = width / 2
+    sag = r - math.sqrt(r * r - half * half)
+    top = [(x, PADDLE_HEIGHT / 2 - sag + math.sqrt(r * r - x * x) - math.sqrt(r * r - half * half))
+           for x in (half - width * i / FACE_SEGMENTS for i in range(FACE_SEGMENTS + 1))]
+    return pymunk.Poly(body, [*top, (-half, -PADDLE_HEIGHT / 2), (half, -PADDLE_HEIGHT / 2)])
+
+
 @dataclass
 class Paddle:
     x: float = WIDTH / 2
@@ -181,7 +224,8 @@ class PaddleGame(Game):
     description = "Chapter 6's impulses with mass, restitution, friction and spin, as breakout"
     dt = 1.0 / 60.0
     commands = (
-        CommandSpec("move_left", "hold", "paddle left", ("left", "a")),
+        CommandSpec("move_left", "hold", "paddle left (to steer: the paddle's top is curved,"
+                    " a ball met near an end leaves toward that side)", ("left", "a")),
         CommandSpec("move_right", "hold", "paddle right", ("right", "d")),
         CommandSpec("move_up", "hold", "paddle up (hit harder)", ("up", "w")),
         CommandSpec("move_down", "hold", "paddle down", ("down", "s")),
@@ -194,6 +238,9 @@ class PaddleGame(Game):
         SettingSpec("levels", "paddle", "a level set file in assets/levels",
                     choices=partial(data_names, "levels")),
         SettingSpec("autopilot", False, "let the computer play (the launcher's demo)"),
+        SettingSpec("difficulty", "normal", "how fast the ball's speed floor rises per paddle"
+                    " hit, and its cap: easy 0.5 %/12 m/s, normal 1 %/16 m/s, hard 2 %/20 m/s",
+                    choices=tuple(DIFFICULTY)),
     )
     sounds: ClassVar[Mapping[str, Tone]] = {
         "paddle": Tone(220.0, 0.07, 0.5, noise=0.1),
@@ -229,8 +276,10 @@ class PaddleGame(Game):
         level = self.levels[self.level_index]
         self.surfaces = Surfaces()
         # the side walls run on below the floor line, so a ball on its way out stays inside
-        for a, b in (((0, -1.0), (0, HEIGHT)), ((0, HEIGHT), (WIDTH, HEIGHT)),
-                     ((WIDTH, HEIGHT), (WIDTH, -1.0))):
+        drop = WIDTH / 2 * math.tan(math.radians(CEILING_TILT_DEG))
+        for a, b in (((0, -1.0), (0, HEIGHT - drop)), ((0, HEIGHT - drop), (WIDTH / 2, HEIGHT)),
+                     ((WIDTH / 2, HEIGHT), (WIDTH, HEIGHT - drop)),
+                     ((WIDTH, HEIGHT - drop), (WIDTH, -1.0))):
             self.surfaces.segment(a, b, "wall")
         self.bricks: list[Brick] = []
         left = (WIDTH - 13 * BRICK_PITCH_X) / 2 + BRICK_PITCH_X / 2
@@ -245,8 +294,8 @@ class PaddleGame(Game):
         self.paddle = Paddle()
         self.holds.clear()
         self.paddle_body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-        self.paddle_shape = self.surfaces.add(
-            pymunk.Poly.create_box(self.paddle_body, (PADDLE_WIDTH, PADDLE_HEIGHT)), "paddle")
+        self.paddle_shape = self.surfaces.add(paddle_poly(self.paddle_body, PADDLE_WIDTH),
+                                              "paddle")
         self._shape_width = PADDLE_WIDTH
         self._sync_paddle()
         self.capsules: list[Capsule] = []
@@ -267,8 +316,8 @@ class PaddleGame(Game):
         p = self.paddle
         if p.width != self._shape_width:
             self.surfaces.remove(self.paddle_shape)
-            self.paddle_shape = self.surfaces.add(
-                pymunk.Poly.create_box(self.paddle_body, (p.width, PADDLE_HEIGHT)), "paddle")
+            self.paddle_shape = self.surfaces.add(paddle_poly(self.paddle_body, p.width),
+                                                  "paddle")
             self._shape_width = p.width
         self.paddle_body.position = (p.x, p.y)
         self.surfaces.space.reindex_shapes_for_body(self.paddle_body)
@@ -435,6 +484,7 @@ class PaddleGame(Game):
         """The physics layer's impulse between ``ball`` and what it hit; then the game rules."""
         if shape is self.paddle_shape:
             kind = "paddle"
+            normal = self._face_normal(ball, normal)
             other = Body.make(PADDLE_MASS, (self.paddle.vx, self.paddle.vy))
         else:
             kind = "brick" if shape is not None and self.surfaces.kinds.get(shape) == "brick" \
@@ -457,9 +507,18 @@ class PaddleGame(Game):
             self._hit_brick(shape)
         self._cap_speed(ball)
 
+    def _face_normal(self, ball: Ball, normal: tuple[float, float]) -> tuple[float, float]:
+        """The line of action (ball toward paddle) of a hit on the paddle's curved top: the
+        arc's normal where the ball meets it. Hits on the sides and below keep pymunk's."""
+        if normal[1] > -0.5:  # not a hit from above
+            return normal
+        up = face_normal(ball.x - self.paddle.x, self.paddle.width)
+        return (-up[0], -up[1])
+
     def _paddle_rules(self, ball: Ball) -> None:
         self.paddle_hits += 1
-        self.speed_floor = min(self.speed_floor * SPEED_UP, MAX_BALL_SPEED)
+        growth, cap = DIFFICULTY[self.setting("difficulty", str)]
+        self.speed_floor = min(self.speed_floor * growth, cap)
         speed = max(ball.speed, self.speed_floor)
         angle = math.atan2(ball.vy, ball.vx)
         if ball.vy < MIN_UPWARD * speed:  # keep it from skimming flat along the paddle

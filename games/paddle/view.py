@@ -19,7 +19,6 @@ from .model import (
     BRICK_H,
     BRICK_W,
     HEIGHT,
-    PADDLE_HEIGHT,
     PADDLE_MAX_SPEED,
     WIDTH,
     PaddleGame,
@@ -75,16 +74,13 @@ class PaddleView(View):
             w.text(surface, capsule.kind[0].upper(), rect.center, 14, w.BLACK, "center", True)
         # paddle, coloured by how much of its speed limit it is using
         p = g.paddle
-        x, y = cam.to_screen(p.x - p.width / 2, p.y + PADDLE_HEIGHT / 2)
         fraction = min(math.hypot(p.vx, p.vy) / PADDLE_MAX_SPEED, 1.0)
         color = (round(150 + 100 * fraction), round(200 - 80 * fraction), 220)
-        drawn.append(pygame.draw.rect(surface, color, (x, y, p.width * px_per_m,
-                                                       PADDLE_HEIGHT * px_per_m),
-                                      border_radius=5))
+        outline = cam.points([(p.x + vx, p.y + vy) for vx, vy in
+                              g.paddle_shape.get_vertices()])  # its curved top, as it is
+        drawn.append(pygame.draw.polygon(surface, color, outline))
         if g.sticky:
-            pygame.draw.rect(surface, POWER_COLORS["sticky"],
-                             (x, y, p.width * px_per_m, PADDLE_HEIGHT * px_per_m), 2,
-                             border_radius=5)
+            pygame.draw.polygon(surface, POWER_COLORS["sticky"], outline, 2)
         for ball in g.balls:
             bx, by = cam.to_screen(ball.x, ball.y)
             r = max(BALL_RADIUS * px_per_m, 3)

@@ -123,7 +123,7 @@ def test_paddle_overlay_after_the_game_ends_draws(tmp_path: Path) -> None:
 
 
 def test_a_ball_dead_at_the_paddles_centre_is_pushed_up_out_of_it() -> None:
-    from games.paddle.model import BALL_RADIUS, PADDLE_HEIGHT, Ball, PaddleGame
+    from games.paddle.model import BALL_RADIUS, Ball, PaddleGame
 
     for vy in (-3.0, 0.0, 3.0):
         game = PaddleGame.new()
@@ -131,8 +131,8 @@ def test_a_ball_dead_at_the_paddles_centre_is_pushed_up_out_of_it() -> None:
         for _ in range(5):
             game.step([], game.dt)
         ball = game.balls[0]
-        assert game.finite()
-        assert ball.y >= game.paddle.y + PADDLE_HEIGHT / 2 + BALL_RADIUS - 1e-9
+        assert game.finite() and ball.y > game.paddle.y
+        assert game.paddle_shape.point_query((ball.x, ball.y)).distance >= BALL_RADIUS - 1e-3
 
 
 @pytest.mark.parametrize("argv", [["replay", "x.json", "--size=--"], ["play", "golf", "--seed=--"],

@@ -16,7 +16,6 @@ from games.paddle.model import (
     BRICK_H,
     BRICK_W,
     HEIGHT,
-    PADDLE_HEIGHT,
     PADDLE_MASS,
     SURFACES,
     WIDTH,
@@ -176,10 +175,14 @@ def test_no_tunnelling_at_any_speed(speed: float, angle: float) -> None:
             assert BALL_RADIUS - 1e-3 <= ball.x <= WIDTH - BALL_RADIUS + 1e-3
             assert ball.y <= HEIGHT - BALL_RADIUS + 1e-3
             assert not _inside_a_brick(game, ball)
-            p = game.paddle
-            assert not _overlaps_box(ball, p.x, p.y, p.width, PADDLE_HEIGHT)
+            assert not _inside_the_paddle(game, ball)
         if game.phase != "play":
             break
+
+
+def _inside_the_paddle(game: PaddleGame, ball: Ball) -> bool:
+    """True if the ball overlaps the paddle's real shape (its arc top) by more than 1 mm."""
+    return game.paddle_shape.point_query((ball.x, ball.y)).distance < BALL_RADIUS - 1e-3
 
 
 def test_balls_never_leave_the_arena_in_a_long_monkey_run() -> None:
@@ -233,3 +236,49 @@ def test_classic_game_replay_is_p1() -> None:
     assert summary["returns"] == 1
     assert [e[:2] for e in summary["events"]][:4] == [[18, "bottom"], [29, "right"],
                                                      [52, "top"], [68, "paddle"]]
+
+
+def test_where_the_ball_meets_the_curved_face_steers_it() -> None:
+    """A still paddle: dead centre sends the ball straight back, the ends tilt it outward by
+    twice the face's tilt there (a mirror about the arc's normal), symmetric left and right."""
+    from games.paddle.model import FACE_TILT_DEG, face_normal
+
+    assert face_normal(0.0, 2.0) == (0.0, 1.0)
+    nx, ny = face_normal(1.0, 2.0)
+    assert math.degrees(math.atan2(nx, ny)) == pytest.approx(FACE_TILT_DEG)
+    angles = {}
+    for offset in (-0.8, 0.0, 0.8):
+        game = _lone_ball(8.0 + offset, 3.0, 0.0, -9.0)
+        _run_until(game, "paddle")
+        ball = game.balls[0]
+        angles[offset] = math.degrees(math.atan2(ball.vx, ball.vy))
+    assert angles[0.0] == pytest.approx(0.0, abs=1e-6)
+    assert angles[0.8] > 20.0 and angles[-0.8] == pytest.approx(-angles[0.8], abs=1e-6)
+
+
+def test_a_vertical_loop_in_an_empty_column_dies_out() -> None:
+    """Straight up into the tilted ceiling and back onto a still paddle: the ball drifts off
+    the vertical instead of looping forever with the score frozen."""
+    game = _lone_ball(5.0, 3.0, 0.0, 9.0)
+    game.paddle.x = 5.0
+    xs = []
+    for _ in range(60 * 20):
+        game.step([], game.dt)
+        if not game.balls:
+            break
+        xs.append(game.balls[0].x)
+    assert max(xs) - min(xs) > 1.0
+
+
+def test_difficulty_sets_how_fast_the_ball_speeds_up() -> None:
+    from games.paddle.model import DIFFICULTY
+
+    floors = {}
+    for level in DIFFICULTY:
+        game = PaddleGame.new(settings={"difficulty": level})
+        game.speed_floor = 7.0
+        for _ in range(100):
+            game._paddle_rules(Ball(8.0, 2.0, 0.0, 7.0))
+        floors[level] = game.speed_floor
+    assert floors["easy"] < floors["normal"] < floors["hard"] == 20.0
+    assert floors["normal"] == pytest.approx(16.0)  # capped
