@@ -31,6 +31,7 @@ forever).
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -277,9 +278,10 @@ class PaddleGame(Game):
         self.surfaces = Surfaces()
         # the side walls run on below the floor line, so a ball on its way out stays inside
         drop = WIDTH / 2 * math.tan(math.radians(CEILING_TILT_DEG))
-        for a, b in (((0, -1.0), (0, HEIGHT - drop)), ((0, HEIGHT - drop), (WIDTH / 2, HEIGHT)),
-                     ((WIDTH / 2, HEIGHT), (WIDTH, HEIGHT - drop)),
-                     ((WIDTH, HEIGHT - drop), (WIDTH, -1.0))):
+        self.walls = [(0.0, -1.0), (0.0, HEIGHT - drop), (WIDTH / 2, HEIGHT),
+                      (WIDTH, HEIGHT - drop), (WIDTH, -1.0)]
+        """the walls and the ceiling's two slopes, as the ball meets them (and as drawn)"""
+        for a, b in itertools.pairwise(self.walls):
             self.surfaces.segment(a, b, "wall")
         self.bricks: list[Brick] = []
         left = (WIDTH - 13 * BRICK_PITCH_X) / 2 + BRICK_PITCH_X / 2

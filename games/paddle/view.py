@@ -116,8 +116,8 @@ class PaddleView(View):
     def _paint_still(self, layer: pygame.Surface, cam: Camera) -> None:
         """What does not move: the background, the walls and the standing bricks."""
         layer.fill(BACKGROUND)
-        corners = cam.points([(0.0, -0.3), (0.0, HEIGHT), (WIDTH, HEIGHT), (WIDTH, -0.3)])
-        pygame.draw.lines(layer, WALL, False, corners, 4)
+        walls = [(x, max(y, -0.3)) for x, y in self.game.walls]  # down to the floor line
+        pygame.draw.lines(layer, WALL, False, cam.points(walls), 4)
         bricks, at = self._brick_layer(cam)
         layer.blit(bricks, at)
 
