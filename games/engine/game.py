@@ -200,7 +200,11 @@ class View(ABC):
     go without hiding what the view needs the player to see.
     """
 
-    banner_top: ClassVar[float] = 0.3
+    @property
+    def banner_top(self) -> float:
+        """Where the banner's top goes, as a fraction of the height: somewhere the view has
+        nothing the player needs (a view overrides it; it may depend on the state)."""
+        return 0.3
 
     def __init__(self, game: Game) -> None:
         self.game = game

@@ -44,6 +44,12 @@ def _strike(accuracy: float) -> str:
 class GolfView(View):
     game: Golf
 
+    @property
+    def banner_top(self) -> float:
+        # in the soil below the ground line (the sky is where the ball flies); on the green,
+        # low, away from the cup, which the putting view keeps in the middle
+        return 0.8
+
     def __init__(self, game: Golf) -> None:
         super().__init__(game)
         self.inset_camera: Camera | None = None

@@ -44,7 +44,13 @@ def _brick_image(hp: int, power: str | None, size: tuple[int, int]) -> pygame.Su
 
 class PaddleView(View):
     game: PaddleGame
-    banner_top = 0.4  # below the fourth row of bricks
+
+    @property
+    def banner_top(self) -> float:
+        """Just below the lowest standing brick (the arena spans the height below the HUD)."""
+        g = self.game
+        low = min((b.y for b in g.bricks if b.hp > 0), default=HEIGHT) - BRICK_H / 2 - 0.35
+        return 0.05 + 0.95 * (HEIGHT - low) / (HEIGHT + 0.3)
 
     def __init__(self, game: PaddleGame) -> None:
         super().__init__(game)

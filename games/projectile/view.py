@@ -28,6 +28,10 @@ GRAB_PX = 140
 class ProjectileView(View):
     game: ProjectileRange
 
+    @property
+    def banner_top(self) -> float:
+        return 0.84  # in the grass, below the arcs and between the panels
+
     def __init__(self, game: ProjectileRange) -> None:
         super().__init__(game)
         self.side: Camera | None = None
