@@ -196,3 +196,19 @@ def test_a_pure_shot_flies_straight_along_its_aim(aim: float) -> None:
     assert game.flight.landing is not None
     x, y, _ = game.flight.landing
     assert math.degrees(math.atan2(y, x)) == pytest.approx(aim, abs=1e-6)
+
+
+def test_the_dune_links_play_to_the_cup() -> None:
+    """The second course: humps and hollows sharp enough for the roll's faces and drops; the
+    bot holes every hole in a few strokes and the state stays finite."""
+    from .golfbot import GolfBot
+
+    session = Session(Golf({"course": "dunes"}), 0)
+    bot = GolfBot(session)
+    for hole in range(3):
+        bot.play_hole()
+        game = bot.game
+        assert game.phase == "holed" and game.hole_index == hole and game.finite()
+        assert game.scores[-1] <= game.hole.par + 3
+        session.tick([("swing", None)])
+    assert bot.game.phase == "done"
