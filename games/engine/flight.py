@@ -106,6 +106,11 @@ class FlightTracker:
                 self.tags.popleft()
         self.current = None
 
+    def clear_ghosts(self) -> None:
+        """Forget the finished trails (the flight in the air, if any, goes on)."""
+        self.ghosts.clear()
+        self.tags.clear()
+
     def clear(self) -> None:
         """Forget the ghosts and any current flight (a new hole, a new target)."""
         self.current = None

@@ -39,9 +39,15 @@ def set_ui_scale(surface: pygame.Surface) -> float:
     return _SCALE[0]
 
 
-def px(size: float) -> int:
-    """A size in pixels at 1280x720, scaled for the surface being drawn."""
-    return max(9, round(size * _SCALE[0]))
+def px(size: float, least: int = 1) -> int:
+    """A length in pixels at 1280x720, scaled for the surface being drawn (at least
+    ``least``)."""
+    return max(least, round(size * _SCALE[0]))
+
+
+def text_px(size: float) -> int:
+    """A text size at 1280x720, scaled for the surface being drawn (at least 9 px)."""
+    return px(size, 9)
 
 
 @lru_cache(maxsize=1024)
@@ -55,7 +61,7 @@ def text(surface: pygame.Surface, message: str, pos: tuple[float, float], size: 
          color: Color = WHITE, anchor: str = "topleft", bold: bool = False) -> pygame.Rect:
     """Draw one line of text; ``anchor`` is a pygame.Rect attribute name ("center"...).
     ``size`` is the size at 1280x720 (see :func:`set_ui_scale`)."""
-    image = rendered(message, px(size), color, bold)
+    image = rendered(message, text_px(size), color, bold)
     rect = image.get_rect(**{anchor: (round(pos[0]), round(pos[1]))})
     surface.blit(image, rect)
     return rect
@@ -63,7 +69,7 @@ def text(surface: pygame.Surface, message: str, pos: tuple[float, float], size: 
 
 def fit(message: str, size: int, width: int, bold: bool = False) -> str:
     """``message``, cut with an ellipsis so that it renders within ``width`` px."""
-    f = font(px(size), bold)
+    f = font(text_px(size), bold)
     if f.size(message)[0] <= width:
         return message
     while message and f.size(message + "...")[0] > width:
@@ -73,7 +79,7 @@ def fit(message: str, size: int, width: int, bold: bool = False) -> str:
 
 def panel_size(lines: Sequence[str], size: int = 17, title: str | None = None) -> tuple[int, int]:
     """Width and height in pixels of the :func:`panel` these lines would make."""
-    f = font(px(size))
+    f = font(text_px(size))
     rows = ([title] if title else []) + list(lines)
     width = max((f.size(r)[0] for r in rows), default=0) + 16
     return width, f.get_linesize() * len(rows) + 10
@@ -87,7 +93,7 @@ def panel(surface: pygame.Surface, lines: Sequence[str], pos: tuple[int, int], s
     box.fill((*PANEL, alpha))
     surface.blit(box, pos)
     y = pos[1] + 5
-    line_h = font(px(size)).get_linesize()
+    line_h = font(text_px(size)).get_linesize()
     for i, row in enumerate(([title] if title else []) + list(lines)):
         heading = bool(title) and i == 0
         text(surface, row, (pos[0] + 8, y), size, ACCENT if heading else WHITE, bold=heading)
@@ -98,7 +104,7 @@ def panel(surface: pygame.Surface, lines: Sequence[str], pos: tuple[int, int], s
 def table(surface: pygame.Surface, rows: Sequence[tuple[str, str]], center: tuple[int, int],
           size: int = 18, title: str | None = None, alpha: int = 235) -> pygame.Rect:
     """A two-column panel (keys right-aligned, text left-aligned) centred on ``center``."""
-    f = font(px(size))
+    f = font(text_px(size))
     line_h = f.get_linesize()
     key_w = max((f.size(k)[0] for k, _ in rows), default=0)
     text_w = max((f.size(t)[0] for _, t in rows), default=0)
@@ -170,8 +176,8 @@ def power_meter(surface: pygame.Surface, rect: pygame.Rect, fraction: float,
 
 
 def scaled(size: int, surface: pygame.Surface) -> int:
-    """:func:`px` (kept for callers that name the surface)."""
-    return px(size)
+    """:func:`text_px` (kept for callers that name the surface)."""
+    return text_px(size)
 
 
 def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int = 30,
@@ -183,7 +189,7 @@ def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int =
     """
     if not message or fade <= 0:
         return None
-    box = _banner_box(message, px(size), surface.get_width() - 40)
+    box = _banner_box(message, text_px(size), surface.get_width() - 40)
     box.set_alpha(round(235 * min(fade, 1.0)))
     y = surface.get_height() // 4 if top is None else top
     return surface.blit(box, box.get_rect(midtop=(surface.get_width() // 2, y)))

@@ -28,7 +28,7 @@ from games.engine.commands import CommandSpec, CommandValue
 from games.engine.flight import FlightTracker
 from games.engine.game import Game, Setting, SettingSpec, Tone
 from physics.ode import FloatArray, locate_crossing
-from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, state
+from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, fly, state
 
 MODEL_NAMES = {1: "gravity only", 2: "gravity + drag", 3: "+ wind", 4: "+ spin (Magnus)"}
 TARGET_RADIUS_M = 10.0
@@ -100,6 +100,9 @@ class ProjectileRange(Game):
         _hold("spin_left", "tilt the spin axis: curve left (model 4)", "q"),
         _hold("spin_right", "tilt the spin axis: curve right (model 4)", "e"),
         CommandSpec("fire", "press", "launch the ball", ("space", "return")),
+        CommandSpec("clear", "press", "clear this target's trails", ("c",)),
+        CommandSpec("forces", "press", "show the forces on the ball, and its path while aiming",
+                    ("f",)),
         CommandSpec("model", "value", "physics: 1 gravity, 2 + drag, 3 + wind, 4 + spin",
                     key_values=(("1", 1), ("2", 2), ("3", 3), ("4", 4)), low=1, high=4,
                     integer=True),
@@ -141,6 +144,8 @@ class ProjectileRange(Game):
         self.shots = 0
         self.holes: list[int] = []
         self.last_shot: RangeShot | None = None
+        self.show_forces = False
+        """draw the force arrows and the predicted path (a display choice, kept in replays)"""
         self.target_hit = False
         """the last shot hit: the target stays (with the winning trail) until the next shot"""
         self._launch: dict[str, Any] = {}
@@ -182,6 +187,35 @@ class ProjectileRange(Game):
             spin = Spin(axis=(0.0, math.cos(tilt), math.sin(tilt)))
         return Projectile(drag=Drag(), wind=wind, spin=spin)
 
+    def forces(self) -> dict[str, tuple[float, float, float]] | None:
+        """The forces (N) on the flying ball now, each from the physics layer's own model:
+        gravity, drag (through the air, so with the wind), and the Magnus force."""
+        if self._ball is None:
+            return None
+        full = self.physics()
+        mass = full.drag.mass if full.drag is not None else 0.0459
+        q = self._ball
+        out = {"gravity": (0.0, 0.0, mass * full.gravity)}
+        if full.drag is not None:
+            no_spin = Projectile(drag=full.drag, wind=full.wind, gravity=full.gravity)
+            a_drag = no_spin.rhs(0.0, q)
+            out["drag"] = (mass * float(a_drag[VX]), mass * float(a_drag[VY]),
+                           mass * (float(a_drag[VZ]) - full.gravity))
+            if full.spin is not None:
+                a_all = full.rhs(0.0, q)
+                out["magnus"] = tuple(mass * float(a - b) for a, b in zip(  # type: ignore[assignment]
+                    a_all[[VX, VY, VZ]], a_drag[[VX, VY, VZ]], strict=True))
+        return out
+
+    def predicted_path(self) -> FloatArray:
+        """Where a shot fired now would fly (x, y, z per 0.07 s tick), from the physics layer:
+        the same model, launch and wind, flown to the ground."""
+        flight = fly(self.physics(), state((0.0, 0.0, 0.0), self.launch_velocity()), self.dt,
+                     max_time=MAX_FLIGHT_S, keep_trajectory=True)
+        assert flight.trajectory is not None
+        path: FloatArray = flight.trajectory.q[:, [X, Y, Z]]
+        return path
+
     def launch_velocity(self) -> tuple[float, float, float]:
         el, az = math.radians(self.angle_deg), math.radians(self.azimuth_deg)
         v = self.speed_mps
@@ -197,7 +231,11 @@ class ProjectileRange(Game):
             self._fly(dt)
 
     def command(self, name: str, value: CommandValue) -> None:
-        if name == "fire":
+        if name == "clear":
+            self.flight.clear_ghosts()
+        elif name == "forces":
+            self.show_forces = not self.show_forces
+        elif name == "fire":
             if self._ball is None:
                 self._fire()
         elif name == "model":

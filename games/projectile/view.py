@@ -7,9 +7,11 @@ import math
 import pygame
 
 from games.engine import widgets as w
+from games.engine.assets import font
 from games.engine.camera import Camera
 from games.engine.commands import Command
 from games.engine.game import View
+from physics.ode import FloatArray
 
 from .model import MODEL_NAMES, SPEED_RANGE, TARGET_RADIUS_M, ProjectileRange
 
@@ -21,6 +23,7 @@ TARGET = (230, 80, 70)
 BALL = (250, 250, 250)
 MODEL_COLORS = {1: (110, 150, 235), 2: (240, 150, 60), 3: (120, 215, 110), 4: (225, 110, 210)}
 """A trail's colour by the model it flew with (1 gravity, 2 drag, 3 wind, 4 spin)."""
+FORCE_COLORS = {"gravity": (235, 80, 80), "drag": (245, 165, 60), "magnus": (90, 215, 240)}
 GRAB_PX = 140
 """A drag to aim starts only this close to the launcher (a click elsewhere does not fire)."""
 
@@ -36,6 +39,7 @@ class ProjectileView(View):
         super().__init__(game)
         self.side: Camera | None = None
         self._dragging = False
+        self._path: tuple[object, FloatArray | None] | None = None
         self.plot = w.LinePlot("ball speed", "m/s", capacity=200)
 
     # --- cameras -----------------------------------------------------------------
@@ -82,11 +86,15 @@ class ProjectileView(View):
             length = 30 + 90 * (g.speed_mps - SPEED_RANGE[0]) / (SPEED_RANGE[1] - SPEED_RANGE[0])
             a = math.radians(g.angle_deg)
             w.arrow(surface, (ox, oy), (ox + length * math.cos(a), oy - length * math.sin(a)))
+        if g.show_forces and not g.flying:
+            self._predicted(surface, cam)
         ball = g.ball_position(alpha)
         if ball is not None:
             bx, bz = cam.to_screen(ball[0], ball[2])
             pygame.draw.circle(surface, BALL, (bx, bz), w.px(6))
             pygame.draw.circle(surface, (40, 40, 40), (bx, bz), w.px(6), 1)
+            if g.show_forces:
+                self._force_arrows(surface, (bx, bz))
         inset = pygame.Rect(width - min(360, width // 3) - 12, 12, min(360, width // 3),
                             min(160, height // 4))
         self._inset(surface, inset, ball, right)
@@ -94,6 +102,39 @@ class ProjectileView(View):
             self.plot.draw(surface, pygame.Rect(inset.left, inset.bottom + 8, inset.width,
                                                 min(90, height // 8)), series=g.speeds)
         self._hud(surface, ground_px)
+
+    def _predicted(self, surface: pygame.Surface, cam: Camera) -> None:
+        """The path a shot fired now would fly, dotted (computed by the physics layer once per
+        change of the aim, the model or the wind)."""
+        g = self.game
+        key = (g.level, g.angle_deg, g.speed_mps, g.azimuth_deg, g.wind_mps, g.tilt_deg)
+        if self._path is None or self._path[0] != key:
+            try:
+                path = g.predicted_path()
+            except ValueError:  # it would not come down: nothing to show
+                path = None
+            self._path = (key, path)
+        path = self._path[1]
+        if path is None:
+            return
+        for sx, sy in cam.project(path[::2, 0], path[::2, 2]):
+            pygame.draw.circle(surface, (250, 250, 210), (sx, sy), w.px(2))
+
+    def _force_arrows(self, surface: pygame.Surface, at: tuple[float, float]) -> None:
+        """Velocity and the forces on the ball (gravity, drag, Magnus), as arrows from it,
+        and the live readouts beside them."""
+        g = self.game
+        forces = g.forces()
+        q = g._ball
+        if forces is None or q is None:
+            return
+        k = w.px(160)  # px per newton (the ball weighs 0.45 N)
+        vx, vz = float(q[0]), float(q[4])
+        kv = w.px(250) / 100  # px per m/s
+        w.arrow(surface, at, (at[0] + vx * kv, at[1] - vz * kv), w.WHITE, 2, 8)
+        for name, (fx, _, fz) in forces.items():
+            end = (at[0] + fx * k, at[1] - fz * k)
+            w.arrow(surface, at, end, FORCE_COLORS[name], 3, 9)
 
     def _trails(self, surface: pygame.Surface, cam: Camera) -> None:
         """This target's shots, each in its model's colour with its model and carry at its
@@ -154,7 +195,21 @@ class ProjectileView(View):
             lines.insert(3, f"wind {g.wind_mps:+5.1f} m/s (+ is a tailwind)")
         if g.level == 4:
             lines.insert(4, f"spin 300 rad/s, axis tilt {g.tilt_deg:+5.1f} deg")
-        w.panel(surface, lines, (12, 12), title=ProjectileRange.title)
+        rect = w.panel(surface, lines, (12, 12), title=ProjectileRange.title)
+        ball = g._ball
+        if ball is not None:  # live readouts, PhET style
+            speed = math.sqrt(float(ball[0]) ** 2 + float(ball[2]) ** 2 + float(ball[4]) ** 2)
+            lines = [f"t {g._flight_t:5.2f} s   x {float(ball[1]):6.1f} m"
+                     f"   z {float(ball[5]):5.1f} m",
+                     f"v {speed:5.1f} m/s" + (" (white)" if g.show_forces else "   F: forces")]
+            forces = g.forces() if g.show_forces else None
+            panel = w.panel(surface, lines + [""] * len(forces or {}), (12, rect.bottom + 8),
+                            15, title="ball now")
+            y = panel.top + 5 + font(w.text_px(15)).get_linesize() * (len(lines) + 1)
+            for name, (fx, fy, fz) in (forces or {}).items():  # each in its arrow's colour
+                w.text(surface, f"{name} {math.sqrt(fx * fx + fy * fy + fz * fz):.3f} N",
+                       (panel.left + 8, y), 15, FORCE_COLORS[name])
+                y += font(w.text_px(15)).get_linesize()
         shot = g.last_shot
         if shot:
             rows = [

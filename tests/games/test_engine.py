@@ -232,3 +232,30 @@ def test_assets_load_from_the_package() -> None:
     sounds = assets.Sounds(GAMES["golf"][0].sounds)  # the dummy audio may or may not open
     sounds.play("fire")
     sounds.play("no such sound")
+
+
+def test_range_forces_and_predicted_path_come_from_the_physics_layer() -> None:
+    """The force arrows add up to what the model integrates, and the dotted path while
+    aiming is where the ball then lands."""
+    from games.projectile.model import ProjectileRange
+    from physics.projectile import VX, VY, VZ
+
+    game = ProjectileRange.new(4, {"model": 4})
+    session = Session(game, 4)
+    session.tick([("forces", None), ("angle", 35.0), ("speed", 50.0)])
+    path = game.predicted_path()
+    session.tick([("fire", None)])
+    for _ in range(20):
+        session.tick([])
+    forces = game.forces()
+    assert forces is not None and set(forces) == {"gravity", "drag", "magnus"}
+    total = np.sum([f for f in forces.values()], axis=0) / 0.0459
+    assert game._ball is not None
+    accel = game.physics().rhs(0.0, game._ball)
+    np.testing.assert_allclose(total, accel[[VX, VY, VZ]], rtol=1e-9, atol=1e-12)
+    while game.flying:
+        session.tick([])
+    assert game.last_shot is not None
+    assert path[-1][0] == pytest.approx(game.last_shot.carry_m, abs=2.0)  # the last tick
+    session.tick([("clear", None)])
+    assert not game.flight.ghosts
