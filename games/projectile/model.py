@@ -27,9 +27,12 @@ import numpy as np
 from games.engine.commands import CommandSpec, CommandValue
 from games.engine.flight import FlightTracker
 from games.engine.game import Game, Setting, SettingSpec, Tone
+from physics.atmosphere import atmosphere
 from physics.ode import FloatArray, locate_crossing
 from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, fly, state
 
+BOOK_MASS, BOOK_DIAMETER, BOOK_AREA, BOOK_DENSITY = 0.0459, 0.0427, 0.001432, 1.225
+"""The book's GolfGame ball (kg, m, m^2: its area is pi*0.02135^2 to four digits) and air."""
 MODEL_NAMES = {1: "gravity only", 2: "gravity + drag", 3: "+ wind", 4: "+ spin (Magnus)"}
 TARGET_RADIUS_M = 10.0
 """A shot within this distance of the flag is on target (the book's green is +/-10 m)."""
@@ -116,6 +119,15 @@ class ProjectileRange(Game):
                     low=1, high=4),
         SettingSpec("target_min_m", 80.0, "nearest target distance, m", low=20.0, high=400.0),
         SettingSpec("target_max_m", 200.0, "farthest target distance, m", low=20.0, high=400.0),
+        SettingSpec("ball_mass_kg", BOOK_MASS, "the ball's mass, kg", low=0.001, high=10.0),
+        SettingSpec("ball_diameter_m", BOOK_DIAMETER, "the ball's diameter, m", low=0.01,
+                    high=0.5),
+        SettingSpec("cd", 0.25, "the ball's drag coefficient", low=0.0, high=2.0),
+        SettingSpec("spin_radps", 300.0, "backspin of model 4, rad/s", low=0.0, high=3000.0),
+        SettingSpec("air", "book", "air density: the book's 1.225 kg/m^3, or the US Standard"
+                    " Atmosphere 1976 at altitude_m", choices=("book", "ussa76")),
+        SettingSpec("altitude_m", 0.0, "altitude of the range with air=ussa76, m",
+                    low=-5000.0, high=86000.0),
     )
     sounds: ClassVar[Mapping[str, Tone]] = {
         "fire": Tone(180.0, 0.18, 0.5, noise=0.6, sweep=-400.0),
@@ -176,6 +188,20 @@ class ProjectileRange(Game):
         q, p = self._ball, self._prev_ball if self._prev_ball is not None else self._ball
         return tuple(float(p[i] + (q[i] - p[i]) * alpha) for i in (X, Y, Z))  # type: ignore[return-value]
 
+    @property
+    def air_density(self) -> float:
+        """kg/m^3: the book's sea-level 1.225, or USSA76 at the range's altitude."""
+        if self.setting("air", str) == "book":
+            return BOOK_DENSITY
+        return atmosphere(self.setting("altitude_m", float)).density_kgpm3
+
+    def drag(self) -> Drag:
+        """The ball and the air as set (the book's GolfGame ball by default, exactly)."""
+        d = self.setting("ball_diameter_m", float)
+        area = BOOK_AREA if d == BOOK_DIAMETER else math.pi * d * d / 4.0
+        return Drag(self.setting("ball_mass_kg", float), area, self.setting("cd", float),
+                    self.air_density)
+
     def physics(self) -> Projectile:
         """The model the ball flies with at the current level."""
         if self.level == 1:
@@ -184,8 +210,10 @@ class ProjectileRange(Game):
         spin = None
         if self.level == 4:
             tilt = math.radians(self.tilt_deg)
-            spin = Spin(axis=(0.0, math.cos(tilt), math.sin(tilt)))
-        return Projectile(drag=Drag(), wind=wind, spin=spin)
+            spin = Spin(axis=(0.0, math.cos(tilt), math.sin(tilt)),
+                        omega=self.setting("spin_radps", float),
+                        radius=self.setting("ball_diameter_m", float) / 2)
+        return Projectile(drag=self.drag(), wind=wind, spin=spin)
 
     def forces(self) -> dict[str, tuple[float, float, float]] | None:
         """The forces (N) on the flying ball now, each from the physics layer's own model:

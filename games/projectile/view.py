@@ -194,7 +194,14 @@ class ProjectileView(View):
         if g.level >= 3:
             lines.insert(3, f"wind {g.wind_mps:+5.1f} m/s (+ is a tailwind)")
         if g.level == 4:
-            lines.insert(4, f"spin 300 rad/s, axis tilt {g.tilt_deg:+5.1f} deg")
+            lines.insert(4, f"spin {g.setting('spin_radps', float):.0f} rad/s,"
+                            f" axis tilt {g.tilt_deg:+5.1f} deg")
+        if g.level >= 2:
+            air = ("book" if g.setting("air", str) == "book" else
+                   f"USSA76 at {g.setting('altitude_m', float):.0f} m")
+            lines.append(f"ball {1000 * g.setting('ball_mass_kg', float):.1f} g,"
+                         f" {1000 * g.setting('ball_diameter_m', float):.1f} mm, Cd"
+                         f" {g.setting('cd', float):.2f}; air {g.air_density:.3f} kg/m^3 ({air})")
         rect = w.panel(surface, lines, (12, 12), title=ProjectileRange.title)
         ball = g._ball
         if ball is not None:  # live readouts, PhET style

@@ -259,3 +259,22 @@ def test_range_forces_and_predicted_path_come_from_the_physics_layer() -> None:
     assert path[-1][0] == pytest.approx(game.last_shot.carry_m, abs=2.0)  # the last tick
     session.tick([("clear", None)])
     assert not game.flight.ghosts
+
+
+def test_range_ball_and_air_are_settings_and_the_default_is_the_book() -> None:
+    """Default settings fly the book's ball in the book's air; thin air at altitude (USSA76)
+    carries the same shot farther, and a heavier ball is slowed less by the same drag."""
+    from games.projectile.model import ProjectileRange
+    from physics.atmosphere import atmosphere
+    from physics.projectile import Drag, Projectile, fly, state
+
+    book = ProjectileRange.new(0, {"model": 2})
+    assert book.physics() == Projectile(drag=Drag())
+    high = ProjectileRange.new(0, {"model": 2, "air": "ussa76", "altitude_m": 2500.0})
+    assert high.air_density == pytest.approx(atmosphere(2500.0).density_kgpm3)
+    heavy = ProjectileRange.new(0, {"model": 2, "ball_mass_kg": 0.2})
+
+    def carry(game: ProjectileRange) -> float:
+        return fly(game.physics(), state((0, 0, 0), (31, 0, 35)), 0.01).carry_m
+
+    assert carry(book) < carry(high) and carry(book) < carry(heavy)
