@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pygame
 
+from . import scores
 from . import widgets as w
 from .assets import Sounds, image
 from .commands import RESTART, Command, CommandSpec
@@ -173,6 +174,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
     clock.tick()
     redraw = True
     last_ticks = -1
+    reported: scores.Score | None = None
     while not outcome:
         if loop.paused and not redraw and session.ticks == last_ticks:
             # paused and nothing new: sleep until an event instead of redrawing 60 times a second
@@ -222,6 +224,13 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
             happened += game.events
         for name in happened:
             sounds.play(name)
+        result = game.high_score()
+        if result is not None and result != reported:  # a game just ended: keep its best
+            reported = result
+            if scores.submit(result):
+                game.say(f"New best: {result.value:g} {result.unit}")
+        elif result is None:
+            reported = None
         if redraw or session.ticks != last_ticks:
             screen = _display()
             draw_frame(view, screen, loop.alpha)

@@ -35,13 +35,14 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, ClassVar, TypeVar, final
 
 from .commands import RESTART, Command, CommandSpec, CommandValue
+from .scores import Score
 from .settings import Setting, SettingSpec, check_all
 from .tones import Tone
 
 if TYPE_CHECKING:
     import pygame
 
-__all__ = ["Game", "Setting", "SettingSpec", "Tone", "View"]
+__all__ = ["Game", "Score", "Setting", "SettingSpec", "Tone", "View"]
 G = TypeVar("G", bound="Game")
 T = TypeVar("T", bool, int, float, str)
 
@@ -171,6 +172,11 @@ class Game(ABC):
     @abstractmethod
     def state_values(self) -> list[float]:
         """Every number of the physics state, in a fixed order (what :meth:`digest` hashes)."""
+
+    def high_score(self) -> Score | None:
+        """The result of a finished game for the high-score table (engine/scores.py), or
+        None while it is not finished (or the game keeps no scores)."""
+        return None
 
     def digest(self) -> str:
         """SHA-256 (first 16 hex digits) of :meth:`state_values` packed as IEEE doubles."""

@@ -13,10 +13,12 @@ from dataclasses import dataclass
 
 import pygame
 
+from . import scores
 from . import widgets as w
 from .app import IDLE_WAIT_MS, GameClasses, open_window, play
 from .commands import Command
 from .loop import Session
+from .scores import Score
 
 TITLE_H = 110
 """px above the list: the title and its subtitle."""
@@ -109,8 +111,11 @@ def thumbnail(classes: GameClasses, size: tuple[int, int] = (256, 144)) -> pygam
 
 
 def draw(surface: pygame.Surface, games: Mapping[str, GameClasses],
-         thumbnails: Mapping[str, pygame.Surface], selected: int, scroll: int = 0) -> int:
-    """Draw the launcher; return the scroll offset used (see :func:`layout`)."""
+         thumbnails: Mapping[str, pygame.Surface], selected: int, scroll: int = 0,
+         bests: Mapping[str, Score] | None = None) -> int:
+    """Draw the launcher (with each game's best score, from ``bests``); return the scroll
+    offset used (see :func:`layout`)."""
+    bests = bests or {}
     w.set_ui_scale(surface)
     surface.fill((18, 22, 30))
     width, height = surface.get_size()
@@ -148,8 +153,12 @@ def draw(surface: pygame.Surface, games: Mapping[str, GameClasses],
         w.text(surface, w.fit(game_cls.description, 17 if big else 15, room),
                (x, rect.top + (44 if big else 32)), 17 if big else 15)
         if rect.height >= 80:
-            w.text(surface, w.fit(f"python -m games play {row.label}", 15, room),
-                   (x, rect.top + (72 if big else 52)), 15, (150, 160, 180))
+            best = [s for board, s in bests.items()
+                    if board == game_cls.name or board.startswith(game_cls.name + " ")]
+            line = f"python -m games play {row.label}" + (
+                f"   best: {best[0].value:g} {best[0].unit} ({best[0].board})" if best else "")
+            w.text(surface, w.fit(line, 15, room), (x, rect.top + (72 if big else 52)), 15,
+                   (150, 160, 180))
     surface.set_clip(clip)
     total_rows = len(items)
     if sum(r.kind == "game" for r in rows) < total_rows or scroll > 0:  # more than fits
@@ -171,6 +180,7 @@ def launcher(games: Mapping[str, GameClasses], size: tuple[int, int] = (1280, 72
     thumbnails = {name: thumbnail(classes) for name, classes in games.items()}
     names = [name for _, name in entries(games)]
     selected = scroll = 0
+    bests = scores.load()
     clock = pygame.time.Clock()
     frames = 0
     redraw = True
@@ -210,9 +220,10 @@ def launcher(games: Mapping[str, GameClasses], size: tuple[int, int] = (1280, 72
                 return
             pygame.display.set_caption("Physics games")
             redraw = True
+            bests = scores.load()
         screen = pygame.display.get_surface() or screen
         if redraw or frames == 0:
-            scroll = draw(screen, games, thumbnails, selected, scroll)
+            scroll = draw(screen, games, thumbnails, selected, scroll, bests)
             pygame.display.flip()
         frames += 1
         if max_frames is not None and frames >= max_frames:

@@ -30,7 +30,7 @@ from games.engine.assets import data_names
 from games.engine.commands import CommandSpec, CommandValue
 from games.engine.contact import Surfaces
 from games.engine.flight import FlightTracker
-from games.engine.game import Game, SettingSpec, Tone
+from games.engine.game import Game, Score, SettingSpec, Tone
 from physics import golf
 from physics.ode import FloatArray, locate_crossing
 from physics.projectile import VX, VY, VZ, Projectile, X, Y, Z
@@ -632,6 +632,11 @@ class Golf(Game):
             "finished": self.phase == "done",
             "last_shot": self.last_shot.as_dict() if self.last_shot else None,
         }
+
+    def high_score(self) -> Score | None:
+        if self.phase != "done":
+            return None
+        return Score(f"golf {self.course.name}", float(sum(self.scores)), False, "strokes")
 
     def state_values(self) -> list[float]:
         values = [float(self.ticks), float(self.hole_index), float(self.strokes),

@@ -10,7 +10,7 @@ import pygame
 from games.engine import widgets as w
 from games.engine.camera import Camera
 from games.engine.commands import Command, CommandSpec, CommandValue
-from games.engine.game import Game, SettingSpec, Tone, View
+from games.engine.game import Game, Score, SettingSpec, Tone, View
 
 from .classic import DT, HEIGHT, PADDLE_FACE, PADDLE_HALF, PADDLE_RANGE, RADIUS, WIDTH
 from .classic import ClassicPaddle as Rules
@@ -71,6 +71,13 @@ class ClassicPaddleGame(Game):
         return {"ticks": r.ticks, "stopped": r.stopped, "x_px": r.x, "z_px": r.z,
                 "returns": sum(1 for e in r.events if e[1] == "paddle"),
                 "events": [list(e) for e in r.events]}
+
+    def high_score(self) -> Score | None:
+        r = self.rules
+        if not r.stopped:
+            return None
+        return Score("paddle-classic", float(sum(1 for e in r.events if e[1] == "paddle")),
+                     True, "returns")
 
     def state_values(self) -> list[float]:
         r = self.rules

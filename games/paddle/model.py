@@ -46,7 +46,7 @@ from games.engine.assets import data_file, data_names
 from games.engine.commands import CommandSpec, CommandValue
 from games.engine.contact import SKIN, Hit, Surfaces, move
 from games.engine.files import read_json
-from games.engine.game import Game, SettingSpec, Tone
+from games.engine.game import Game, Score, SettingSpec, Tone
 from physics.collision import SOLID_SPHERE, Body, contact_impulse
 
 WIDTH, HEIGHT = 16.0, 10.0
@@ -632,6 +632,12 @@ class PaddleGame(Game):
             "paddle_hits": self.paddle_hits,
             "fastest_ball_mps": max((b.speed for b in self.balls), default=0.0),
         }
+
+    def high_score(self) -> Score | None:
+        if self.phase == "play":
+            return None
+        board = f"paddle {self.setting('levels', str)} {self.setting('difficulty', str)}"
+        return Score(board, float(self.score), True, "points")
 
     def state_values(self) -> list[float]:
         p = self.paddle

@@ -26,7 +26,7 @@ import numpy as np
 
 from games.engine.commands import CommandSpec, CommandValue
 from games.engine.flight import FlightTracker
-from games.engine.game import Game, Setting, SettingSpec, Tone
+from games.engine.game import Game, Score, Setting, SettingSpec, Tone
 from physics.atmosphere import atmosphere
 from physics.ode import FloatArray, locate_crossing
 from physics.projectile import VX, VY, VZ, Drag, Projectile, Spin, X, Y, Z, fly, state
@@ -352,6 +352,12 @@ class ProjectileRange(Game):
             "total_shots": self.total_shots,
             "last_shot": asdict(self.last_shot) if self.last_shot else None,
         }
+
+    def high_score(self) -> Score | None:
+        if not self.target_hit or not self.holes:
+            return None
+        return Score(f"projectile model {self.level}", float(self.holes[-1]), False,
+                     "shots to a target")
 
     def state_values(self) -> list[float]:
         ball = self._ball.tolist() if self._ball is not None else [0.0] * 6
