@@ -148,6 +148,7 @@ class Golf(Game):
                     "swing (or click): start, set power, hit at the green mark;"
                     " putts: start, set pace",
                     ("space", "return")),
+        CommandSpec("clear", "press", "clear this hole's earlier shots from the view", ("c",)),
         CommandSpec("aim", "value", "aim direction, deg from +x (mouse in the top view)",
                     low=-180.0, high=180.0),
     )
@@ -279,7 +280,9 @@ class Golf(Game):
         return PUTT_POWER_TIME if self.club == "putter" else POWER_TIME
 
     def command(self, name: str, value: CommandValue) -> None:
-        if name == "aim" and self.phase == "aim":
+        if name == "clear":
+            self.flight.clear_ghosts()
+        elif name == "aim" and self.phase == "aim":
             assert isinstance(value, float)
             self.aim_deg = value
         elif name in ("club_next", "club_prev") and self.phase == "aim" and self.club != "putter":
@@ -559,6 +562,7 @@ class Golf(Game):
                 carry_m=math.hypot(fb[0] - start[0], fb[1] - start[1]) if fb else 0.0,
                 total_m=math.hypot(x - float(start[0]), y - float(start[1])),
                 apex_m=apex[2] - float(start[2]))
+        self.flight.tag = self.last_shot  # the ghost carries its shot, for the view's label
         self.flight.finish()
 
     def _rest(self, x: float, y: float) -> None:

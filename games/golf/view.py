@@ -16,7 +16,7 @@ from physics import golf
 from physics.ode import FloatArray
 
 from .course import Hole
-from .model import ACCURACY_RANGE, PUTT_MAX_SPEED, TOP_SPEED, Golf
+from .model import ACCURACY_RANGE, PUTT_MAX_SPEED, TOP_SPEED, Golf, Shot
 
 COLORS = {
     "tee": (120, 185, 95), "fairway": (95, 170, 80), "rough": (55, 115, 55),
@@ -24,6 +24,10 @@ COLORS = {
 }
 SKY_TOP, SKY_BOTTOM = (80, 130, 200), (185, 215, 240)
 SOIL = (70, 118, 62)
+CLUB_COLORS = {  # a trail's colour by the club that struck it (its name): woods warm, irons cool
+    "Driver": (250, 140, 90), "3 wood": (245, 190, 90), "3 iron": (120, 170, 245),
+    "5 iron": (120, 210, 240), "7 iron": (150, 230, 170), "9 iron": (200, 230, 120),
+    "Pitching wedge": (235, 150, 230), "Sand wedge": (245, 110, 170), "Putter": (235, 235, 235)}
 FLAG = (230, 60, 60)
 
 
@@ -161,8 +165,7 @@ class GolfView(View):
         pygame.draw.polygon(surface, FLAG, [(px, pz - pole), (px + flag, pz - pole + flag * 0.27),
                                             (px, pz - pole + flag * 0.55)])
         # this hole's earlier shots as ghosts, the current one bright
-        w.draw_trails(surface, cam, list(g.flight.ghosts), g.flight.current_points(), (0, 2),
-                      ghost_color=(230, 230, 250))
+        self._shots(surface, cam)
         bx, bz = cam.to_screen(ball[0], ball[2])
         r = w.px(4)
         pygame.draw.circle(surface, (250, 250, 250), (bx, bz - r + 1), r)
@@ -171,6 +174,29 @@ class GolfView(View):
             length = 60
             w.arrow(surface, (bx, bz - 3), (bx + length * math.cos(loft) * math.cos(
                 math.radians(g.aim_deg)), bz - 3 - length * math.sin(loft)), width=2, head=8)
+
+    def _shots(self, surface: pygame.Surface, cam: Camera) -> None:
+        """This hole's shots, each in its club's colour, labelled at its first bounce with
+        the club, its carry and its apex (so clubs and swings can be compared); the shot in
+        play in white."""
+        g = self.game
+        for i, (trail, shot) in enumerate(zip(g.flight.ghosts, g.flight.tags, strict=True)):
+            if len(trail) < 2 or not isinstance(shot, Shot):
+                continue
+            color = CLUB_COLORS.get(shot.club, (230, 230, 250))
+            pygame.draw.lines(surface, color, False, cam.project(trail[:, 0], trail[:, 2]), 2)
+            if shot.putt or shot.carry_m is None:
+                continue
+            # the label sits where the ball first came down: a carry from the start
+            reach = np.hypot(trail[:, 0] - trail[0, 0], trail[:, 1] - trail[0, 1])
+            k = min(int(np.searchsorted(reach, shot.carry_m)), len(trail) - 1)
+            sx, sy = cam.to_screen(float(trail[k, 0]), float(trail[k, 2]))
+            w.text(surface, f"{shot.club}: {shot.carry_m:.0f} m, apex {shot.apex_m or 0:.0f} m",
+                   (sx, sy - 8 - 17 * (i % 4)), 14, color, "midbottom", True)
+        current = g.flight.current_points()
+        if current is not None and len(current) > 1:
+            pygame.draw.lines(surface, w.WHITE, False,
+                              cam.project(current[:, 0], current[:, 2]), 2)
 
     def _profile(self, hole: Hole) -> FloatArray:
         """The hole's ground profile as an (n, 2) array, made once per hole."""
