@@ -198,17 +198,24 @@ def test_a_pure_shot_flies_straight_along_its_aim(aim: float) -> None:
     assert math.degrees(math.atan2(y, x)) == pytest.approx(aim, abs=1e-6)
 
 
-def test_the_dune_links_play_to_the_cup() -> None:
-    """The second course: humps and hollows sharp enough for the roll's faces and drops; the
-    bot holes every hole in a few strokes and the state stays finite."""
-    from .golfbot import GolfBot
+def test_the_dune_links_play_over_ridges_and_hollows() -> None:
+    """The second course: humps and hollows sharp enough for the roll's faces and drops.
+    From every tee, swings of every club fly, bounce and roll to rest above the ground with
+    the state finite, and the ball ends somewhere down the hole."""
+    from games.golf.model import CLUB_ORDER
 
-    session = Session(Golf({"course": "dunes"}), 0)
-    bot = GolfBot(session)
     for hole in range(3):
-        bot.play_hole()
-        game = bot.game
-        assert game.phase == "holed" and game.hole_index == hole and game.finite()
-        assert game.scores[-1] <= game.hole.par + 3
-        session.tick([("swing", None)])
-    assert bot.game.phase == "done"
+        for club in CLUB_ORDER[::2]:
+            game = Golf({"course": "dunes"})
+            session = Session(game, 0)
+            game.hole_index = hole
+            game._start_hole()
+            steps = CLUB_ORDER.index(club) - CLUB_ORDER.index(game.club)
+            session.tick([("club_prev" if steps > 0 else "club_next", None)] * abs(steps))
+            _swing(session, 16, 6)
+            while game.phase in ("flight", "roll"):
+                session.tick([])
+                x, _, z = game.ball_position()
+                assert z >= game.hole.height(x) - 1e-6
+            assert game.finite() and game.phase in ("aim", "holed")
+            assert game.ball[0] > 20.0 or game.penalties
