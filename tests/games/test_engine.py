@@ -278,3 +278,36 @@ def test_range_ball_and_air_are_settings_and_the_default_is_the_book() -> None:
         return fly(game.physics(), state((0, 0, 0), (31, 0, 35)), 0.01).carry_m
 
     assert carry(book) < carry(high) and carry(book) < carry(heavy)
+
+
+def test_range_view_zooms_pans_and_measures_without_commands() -> None:
+    from games.projectile.model import ProjectileRange
+    from games.projectile.view import ProjectileView
+
+    init_headless()
+    game = ProjectileRange.new(0)
+    view = ProjectileView(game)
+    surface = pygame.Surface((1280, 720))
+    view.draw(surface)
+    assert view.side is not None
+    scale = view.side.scale
+    ev = pygame.event.Event
+    assert view.mouse_commands(ev(pygame.MOUSEWHEEL, x=0, y=2, flipped=False), surface) == []
+    view.draw(surface)
+    assert view.side.scale == pytest.approx(scale * 1.15 ** 2)
+    center = view.side.center
+    for e in (ev(pygame.MOUSEBUTTONDOWN, button=1, pos=(900, 200)),
+              ev(pygame.MOUSEMOTION, pos=(800, 250), rel=(-100, 50), buttons=(1, 0, 0)),
+              ev(pygame.MOUSEBUTTONUP, button=1, pos=(800, 250))):
+        assert view.mouse_commands(e, surface) == []  # a drag away from the launcher: no fire
+    view.draw(surface)
+    assert view.side.center[0] > center[0] and view.side.center[1] > center[1]
+    a, b = view.side.to_screen(10.0, 0.0), view.side.to_screen(40.0, 4.0)
+    for e in (ev(pygame.MOUSEBUTTONDOWN, button=3, pos=a),
+              ev(pygame.MOUSEMOTION, pos=b, rel=(1, 1), buttons=(0, 0, 1)),
+              ev(pygame.MOUSEBUTTONUP, button=3, pos=b)):
+        assert view.mouse_commands(e, surface) == []
+    assert view.tape is not None
+    (x0, z0), (x1, z1) = view.tape
+    assert math.hypot(x1 - x0, z1 - z0) == pytest.approx(math.hypot(30.0, 4.0), abs=0.2)
+    view.draw(surface)
