@@ -33,7 +33,7 @@ from games.engine.flight import FlightTracker
 from games.engine.game import Game, Score, SettingSpec, Tone
 from physics import golf
 from physics.ode import FloatArray, locate_crossing
-from physics.projectile import VX, VY, VZ, Projectile, X, Y, Z
+from physics.projectile import VX, VY, VZ, Projectile, X, Y, Z, fly
 
 from .course import Course, Hole, load_course
 
@@ -155,6 +155,8 @@ class Golf(Game):
     setting_specs = (
         SettingSpec("course", "meadow", "a course file in assets/courses",
                     choices=partial(data_names, "courses")),
+        SettingSpec("practice", False, "practice mode: while aiming, show the flight of a full,"
+                    " pure swing with the club in hand (down to the ball's own height)"),
     )
     sounds: ClassVar[Mapping[str, Tone]] = {
         "swing": Tone(300.0, 0.12, 0.4, noise=0.7, sweep=-800.0),
@@ -232,6 +234,25 @@ class Golf(Game):
         """
         aim = round(self.aim_deg, 1)
         return {c: _full_carry(c, self.lie, self.wind, aim) for c in CLUB_ORDER}
+
+    def practice_path(self) -> FloatArray | None:
+        """Practice mode: where a full, pure swing with the club in hand would fly from the
+        ball, in this hole's wind and aim, until it comes back down to the ball's own height
+        (x, y, z per 0.05 s; the terrain ahead is not looked at), flown by physics/golf.py;
+        None for the putter or outside practice mode."""
+        if not self.setting("practice", bool) or self.club == "putter":
+            return None
+        speed = TOP_SPEED[self.club] * LIE_FACTOR.get(self.lie, 1.0)
+        launch = golf.impact(golf.club(self.club), speed)
+        ball = golf.golf_ball(launch.omega_radps, spin_axis=spin_axis(self.aim_deg),
+                              wind=self.wind)
+        x, y, z = self.ball.tolist()
+        ground = self.hole.height(x)  # the ground at the ball (the path stops at that level)
+        flight = fly(ball, golf.launch_state(launch, self.aim_deg, (x, y, z)), DT,
+                     ground=ground, max_time=MAX_FLIGHT_S, keep_trajectory=True)
+        assert flight.trajectory is not None
+        path: FloatArray = flight.trajectory.q[:, [X, Y, Z]]
+        return path
 
     def _suggest_club(self) -> str:
         """The shortest club whose full carry reaches the pin; the driver when none does."""

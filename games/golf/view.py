@@ -58,6 +58,11 @@ class GolfView(View):
         super().__init__(game)
         self.inset_camera: Camera | None = None
         self._follow: Camera | None = None
+        self._practice_path: tuple[object, FloatArray | None] | None = None
+        self.zoom = 1.0
+        """the side view's zoom (ctrl + wheel) and pan, m (right-drag): the view's own"""
+        self.pan = (0.0, 0.0)
+        self._panning: tuple[int, int] | None = None
         self._map: tuple[tuple[int, tuple[int, int]], pygame.Surface, Camera] | None = None
         self._profile_cache: tuple[Hole, FloatArray] | None = None
         self._runs: tuple[int, list[tuple[float, float, str]]] | None = None
@@ -133,6 +138,9 @@ class GolfView(View):
             cam = Camera(surface.get_rect(), scale, (mid, 0.0))
             self._follow = cam  # a shot starts from this framing
         cam.center = (cam.center[0], base + 0.28 * height / scale)
+        if self.zoom != 1.0 or self.pan != (0.0, 0.0):  # the player's own look, on a copy
+            cx, cz = cam.center
+            cam = Camera(cam.rect, cam.scale * self.zoom, (cx + self.pan[0], cz + self.pan[1]))
         return cam
 
     def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
@@ -166,6 +174,8 @@ class GolfView(View):
                                             (px, pz - pole + flag * 0.55)])
         # this hole's earlier shots as ghosts, the current one bright
         self._shots(surface, cam)
+        if g.phase in ("aim", "power", "accuracy"):
+            self._practice(surface, cam)
         bx, bz = cam.to_screen(ball[0], ball[2])
         r = w.px(4)
         pygame.draw.circle(surface, (250, 250, 250), (bx, bz - r + 1), r)
@@ -197,6 +207,18 @@ class GolfView(View):
         if current is not None and len(current) > 1:
             pygame.draw.lines(surface, w.WHITE, False,
                               cam.project(current[:, 0], current[:, 2]), 2)
+
+    def _practice(self, surface: pygame.Surface, cam: Camera) -> None:
+        """Practice mode: the full, pure swing's flight with the club in hand, dotted."""
+        g = self.game
+        key = (g.club, g.lie, g.wind, round(g.aim_deg, 1), tuple(g.ball.tolist()))
+        if self._practice_path is None or self._practice_path[0] != key:
+            self._practice_path = (key, g.practice_path())
+        path = self._practice_path[1]
+        if path is None:
+            return
+        for sx, sy in cam.project(path[::3, 0], path[::3, 2]):
+            pygame.draw.circle(surface, (255, 250, 200), (sx, sy), w.px(2.5, 2))
 
     def _profile(self, hole: Hole) -> FloatArray:
         """The hole's ground profile as an (n, 2) array, made once per hole."""
@@ -404,6 +426,21 @@ class GolfView(View):
     # --- mouse ---------------------------------------------------------------------------
     def mouse_commands(self, event: pygame.event.Event,
                        surface: pygame.Surface) -> list[Command]:
+        if event.type == pygame.MOUSEWHEEL and pygame.key.get_mods() & pygame.KMOD_CTRL:
+            self.zoom = min(max(self.zoom * 1.15 ** event.y, 0.25), 20.0)  # the view's own
+            return []
+        if event.type == pygame.MOUSEBUTTONDOWN and event.button == 3:
+            self._panning = event.pos
+            return []
+        if event.type == pygame.MOUSEMOTION and self._panning is not None:
+            scale = self._follow.scale if self._follow is not None else 1.0
+            dx, dy = event.pos[0] - self._panning[0], event.pos[1] - self._panning[1]
+            self.pan = (self.pan[0] - dx / scale, self.pan[1] + dy / scale)
+            self._panning = event.pos
+            return []
+        if event.type == pygame.MOUSEBUTTONUP and event.button == 3:
+            self._panning = None
+            return []
         if event.type == pygame.MOUSEWHEEL:
             return [("club_next" if event.y > 0 else "club_prev", None)]
         if event.type != pygame.MOUSEBUTTONDOWN or event.button != 1:

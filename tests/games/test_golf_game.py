@@ -219,3 +219,14 @@ def test_the_dune_links_play_over_ridges_and_hollows() -> None:
                 assert z >= game.hole.height(x) - 1e-6
             assert game.finite() and game.phase in ("aim", "holed")
             assert game.ball[0] > 20.0 or game.penalties
+
+
+def test_practice_mode_shows_the_full_swing_it_would_fly() -> None:
+    assert Golf.new().practice_path() is None  # not in practice mode
+    game = Golf.new(settings={"practice": True})
+    path = game.practice_path()
+    assert path is not None
+    assert tuple(path[0]) == pytest.approx(tuple(game.ball.tolist()))
+    assert path[-1][2] <= game.ball[2] + 1e-9 < path[:, 2].max()
+    carry = math.hypot(path[-1][0] - game.ball[0], path[-1][1] - game.ball[1])
+    assert carry == pytest.approx(game.expected_carry(game.club), rel=0.02)
