@@ -23,7 +23,8 @@ TARGET = (230, 80, 70)
 BALL = (250, 250, 250)
 MODEL_COLORS = {1: (110, 150, 235), 2: (240, 150, 60), 3: (120, 215, 110), 4: (225, 110, 210)}
 """A trail's colour by the model it flew with (1 gravity, 2 drag, 3 wind, 4 spin)."""
-FORCE_COLORS = {"gravity": (235, 80, 80), "drag": (245, 165, 60), "magnus": (90, 215, 240)}
+FORCE_COLORS = {"gravity": (235, 80, 80), "drag": (245, 165, 60), "magnus": (90, 215, 240),
+                "wind": (180, 200, 255)}
 GRAB_PX = 140
 """A drag to aim starts only this close to the launcher (a click elsewhere does not fire)."""
 
@@ -155,6 +156,9 @@ class ProjectileView(View):
         vx, vz = float(q[0]), float(q[4])
         kv = w.px(250) / 100  # px per m/s
         w.arrow(surface, at, (at[0] + vx * kv, at[1] - vz * kv), w.WHITE, 2, 8)
+        if g.level >= 3 and g.wind_mps:  # the air the ball flies through, moving
+            w.arrow(surface, (at[0], at[1] + w.px(14)),
+                    (at[0] + g.wind_mps * kv, at[1] + w.px(14)), FORCE_COLORS["wind"], 2, 7)
         for name, (fx, _, fz) in forces.items():
             end = (at[0] + fx * k, at[1] - fz * k)
             w.arrow(surface, at, end, FORCE_COLORS[name], 3, 9)
@@ -232,6 +236,8 @@ class ProjectileView(View):
             lines = [f"t {g._flight_t:5.2f} s   x {float(ball[1]):6.1f} m"
                      f"   z {float(ball[5]):5.1f} m",
                      f"v {speed:5.1f} m/s" + (" (white)" if g.show_forces else "   F: forces")]
+            if g.show_forces and g.level >= 3:
+                lines.append(f"wind {g.wind_mps:+.1f} m/s (pale blue, below the ball)")
             forces = g.forces() if g.show_forces else None
             panel = w.panel(surface, lines + [""] * len(forces or {}), (12, rect.bottom + 8),
                             15, title="ball now")
