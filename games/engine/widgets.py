@@ -87,18 +87,38 @@ def panel_size(lines: Sequence[str], size: int = 17, title: str | None = None) -
 
 def panel(surface: pygame.Surface, lines: Sequence[str], pos: tuple[int, int], size: int = 17,
           title: str | None = None, alpha: int = 190) -> pygame.Rect:
-    """A translucent box of text lines (units belong in the lines) at ``pos`` (top-left)."""
-    w, h = panel_size(lines, size, title)
-    box = pygame.Surface((w, h), pygame.SRCALPHA)
+    """A translucent box of text lines (units belong in the lines) at ``pos`` (top-left).
+
+    The box and its text are drawn once per content (cached) and blitted whole.
+    """
+    image = _panel_image(tuple(lines), text_px(size), title, alpha)
+    return surface.blit(image, pos)
+
+
+@lru_cache(maxsize=128)
+def _panel_image(lines: tuple[str, ...], px_size: int, title: str | None,
+                 alpha: int) -> pygame.Surface:
+    f = font(px_size)
+    rows = ([title] if title else []) + list(lines)
+    width = max((f.size(r)[0] for r in rows), default=0) + 16
+    line_h = f.get_linesize()
+    box = pygame.Surface((width, line_h * len(rows) + 10), pygame.SRCALPHA)
     box.fill((*PANEL, alpha))
-    surface.blit(box, pos)
-    y = pos[1] + 5
-    line_h = font(text_px(size)).get_linesize()
-    for i, row in enumerate(([title] if title else []) + list(lines)):
+    y = 5
+    for i, row in enumerate(rows):
         heading = bool(title) and i == 0
-        text(surface, row, (pos[0] + 8, y), size, ACCENT if heading else WHITE, bold=heading)
+        image = font(px_size, heading).render(row, True, ACCENT if heading else WHITE)
+        box.blit(image, (8, y))
         y += line_h
-    return pygame.Rect(pos, (w, h))
+    return box
+
+
+@lru_cache(maxsize=64)
+def _shade(size: tuple[int, int], alpha: int) -> pygame.Surface:
+    """A translucent box of ``size`` (made once per size: a HUD panel is redrawn each frame)."""
+    box = pygame.Surface(size, pygame.SRCALPHA)
+    box.fill((*PANEL, alpha))
+    return box
 
 
 def table(surface: pygame.Surface, rows: Sequence[tuple[str, str]], center: tuple[int, int],
@@ -112,9 +132,7 @@ def table(surface: pygame.Surface, rows: Sequence[tuple[str, str]], center: tupl
     height = line_h * (len(rows) + (1 if title else 0)) + 16
     box = pygame.Rect(0, 0, width, height)
     box.center = center
-    shade = pygame.Surface(box.size, pygame.SRCALPHA)
-    shade.fill((*PANEL, alpha))
-    surface.blit(shade, box)
+    surface.blit(_shade(box.size, alpha), box)
     y = box.top + 8
     if title:
         text(surface, title, (box.left + 12, y), size, ACCENT, bold=True)
@@ -128,7 +146,7 @@ def table(surface: pygame.Surface, rows: Sequence[tuple[str, str]], center: tupl
 
 
 def sky(surface: pygame.Surface, top: Color, bottom: Color, down_to: int | None = None,
-        band: int = 12) -> None:
+        band: int = 24) -> None:
     """Shade the surface from ``top`` (row 0) to ``bottom`` (its last row) in bands of
     ``band`` px, down to row ``down_to`` (default: all of it); a scene that covers the
     rest (the ground) need not pay for it. About half the cost of blitting a gradient."""
