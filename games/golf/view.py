@@ -137,7 +137,7 @@ class GolfView(View):
                 mid = (lo + hi) / 2
             cam = Camera(surface.get_rect(), scale, (mid, 0.0))
             self._follow = cam  # a shot starts from this framing
-        cam.center = (cam.center[0], base + 0.28 * height / scale)
+        cam.center = (cam.center[0], base + 0.22 * height / scale)  # the ground at 72 %
         if self.zoom != 1.0 or self.pan != (0.0, 0.0):  # the player's own look, on a copy
             cx, cz = cam.center
             cam = Camera(cam.rect, cam.scale * self.zoom, (cx + self.pan[0], cz + self.pan[1]))
