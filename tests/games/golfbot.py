@@ -10,6 +10,7 @@ from pathlib import Path
 
 from games.engine import replay as rp
 from games.engine.bot import Bot, Plan
+from games.engine.files import write_text
 from games.engine.loop import Session
 from games.golf.model import ACCURACY_TIME, CLUB_ORDER, DT, Golf
 from games.registry import lookup
@@ -74,7 +75,7 @@ def write(path: Path, session: Session) -> None:
     replay = session.to_replay(expect=False)
     result = rp.run(replay, lookup)
     replay.expect = rp.expect_from(result)
-    path.write_text(replay.dumps(), encoding="utf-8")
+    write_text(path, replay.dumps())
     print(path, result.summary)
 
 

@@ -10,13 +10,13 @@ import pytest
 
 from games.cli import main
 from games.engine import replay as rp
+from games.engine.bot import random_command
 from games.engine.commands import RESERVED_KEYS, RESTART
 from games.engine.loop import Session
 from games.engine.settings import SettingSpec
 from games.registry import GAMES, lookup
 
 from .conftest import GOLDEN
-from .test_engine import _random_command
 
 
 @pytest.mark.parametrize("name", sorted(GAMES))
@@ -54,7 +54,7 @@ def test_every_event_a_game_reports_has_its_sound(name: str) -> None:
     session = Session(game_cls(), 5)
     rng = random.Random(5)
     for _ in range(4000):
-        commands = [_random_command(rng, rng.choice(game_cls.commands))] if rng.random() < 0.2 \
+        commands = [random_command(rng, rng.choice(game_cls.commands))] if rng.random() < 0.2 \
             else []
         session.tick(commands)
         heard.update(session.game.events)

@@ -9,6 +9,7 @@ import pytest
 
 from games.engine import app, launcher
 from games.engine import replay as rp
+from games.engine.bot import random_command
 from games.engine.commands import RESTART, CommandSpec
 from games.engine.game import Game
 from games.engine.headless import init_headless
@@ -80,17 +81,6 @@ def test_restart_resets_to_the_seed() -> None:
     assert a.state_values()[1:] == b.state_values()[1:]  # all but the tick counter
 
 
-def _random_command(rng: random.Random, spec: CommandSpec) -> tuple[str, object]:
-    if spec.kind == "press":
-        return spec.name, None
-    if spec.kind == "hold":
-        return spec.name, rng.random() < 0.5
-    low = spec.low if math.isfinite(spec.low) else -1e3
-    high = spec.high if math.isfinite(spec.high) else 1e3
-    value = rng.uniform(low, high)
-    return spec.name, spec.check(round(value) if spec.integer else value)
-
-
 @pytest.mark.parametrize("name", sorted(GAMES))
 def test_monkey_20000_ticks_of_random_commands(name: str) -> None:
     game_cls, _ = GAMES[name]
@@ -102,7 +92,7 @@ def test_monkey_20000_ticks_of_random_commands(name: str) -> None:
     for tick in range(20_000):
         commands = []
         if rng.random() < 0.3:
-            commands.append(_random_command(rng, rng.choices(specs, weights)[0]))
+            commands.append(random_command(rng, rng.choices(specs, weights)[0]))
         session.tick(commands)
         if tick % 1000 == 0:
             assert game.finite(), f"non-finite state at tick {tick}"
