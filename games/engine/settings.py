@@ -88,17 +88,12 @@ class SettingSpec:
             if word not in TRUE_WORDS + FALSE_WORDS:
                 raise ValueError(f"setting {self.name!r} must be true or false, got {shown(text)}")
             value = word in TRUE_WORDS
-        elif want is int:
+        elif want in (int, float):
             try:
-                value = int(text)
+                value = want(text)
             except ValueError:
-                raise ValueError(f"setting {self.name!r} must be an integer, got {shown(text)}")\
-                    from None
-        elif want is float:
-            try:
-                value = float(text)
-            except ValueError:
-                raise ValueError(f"setting {self.name!r} must be a number, got {shown(text)}")\
+                kind = "an integer" if want is int else "a number"
+                raise ValueError(f"setting {self.name!r} must be {kind}, got {shown(text)}")\
                     from None
         return self.check(value)
 

@@ -193,11 +193,6 @@ def power_meter(surface: pygame.Surface, rect: pygame.Rect, fraction: float,
         text(surface, label, (rect.left, rect.top - 4), 16, anchor="bottomleft")
 
 
-def scaled(size: int, surface: pygame.Surface) -> int:
-    """:func:`text_px` (kept for callers that name the surface)."""
-    return text_px(size)
-
-
 def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int = 30,
            top: int | None = None) -> pygame.Rect | None:
     """A centred message in a dark box with a gold edge; ``fade`` in [0, 1] sets its opacity.

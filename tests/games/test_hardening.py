@@ -164,10 +164,10 @@ def test_two_screenshots_of_one_tick_are_both_saved(tmp_path: Path) -> None:
     assert a.stat().st_size > 1000 and a.read_bytes() == b.read_bytes()
 
 
-@pytest.mark.skipif(bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")),
-                    reason="a real display is there: the launcher would open")
 def test_no_display_is_one_line_and_exit_2_not_an_invisible_window() -> None:
-    env = {k: v for k, v in os.environ.items() if k not in ("SDL_VIDEODRIVER", "DISPLAY")}
+    # no window system named anywhere: SDL falls back to its offscreen driver
+    hidden = ("SDL_VIDEODRIVER", "DISPLAY", "WAYLAND_DISPLAY")
+    env = {k: v for k, v in os.environ.items() if k not in hidden}
     done = subprocess.run([sys.executable, "-m", "games"], capture_output=True, text=True,
                           timeout=60, env=env, cwd=Path(__file__).resolve().parents[2])
     assert done.returncode == 2
