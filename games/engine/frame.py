@@ -30,6 +30,8 @@ def draw_frame(view: View, surface: pygame.Surface, alpha: float = 1.0) -> None:
         fade = banner_fade((game.ticks - game.message_tick) * game.dt)
         drawn.append(w.banner(surface, game.message, fade,
                               top=round(view.banner_top * surface.get_height())))
-    drawn.append(w.text(surface, HELP_HINT, (surface.get_width() - 8, surface.get_height() - 4),
-                        14, (215, 220, 230), "bottomright"))
+    image = w.rendered(HELP_HINT, w.text_px(14), w.WHITE)
+    where = image.get_rect(bottomright=(surface.get_width() - 6, surface.get_height() - 4))
+    drawn.append(surface.fill(w.PANEL, where.inflate(8, 2)))  # readable on any scene
+    surface.blit(image, where)
     view.overlaid([r for r in drawn if r is not None])

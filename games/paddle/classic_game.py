@@ -85,14 +85,19 @@ class ClassicPaddleGame(Game):
                 float(len(r.events))]
 
 
+def _camera(surface: pygame.Surface) -> Camera:
+    """The box, fitted between the status line above and the caption below."""
+    area = surface.get_rect().inflate(-40, -110).move(0, 10)
+    return Camera.fit(area, 0.0, 0.0, WIDTH, HEIGHT, margin=0.0)
+
+
 class ClassicPaddleView(View):
     game: ClassicPaddleGame
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         r = self.game.rules
         surface.fill((235, 235, 228))
-        area = surface.get_rect().inflate(-40, -90).move(0, 25)
-        cam = Camera.fit(area, 0.0, 0.0, WIDTH, HEIGHT, margin=0.0)
+        cam = _camera(surface)
         box = cam.points([(0, 0), (WIDTH, 0), (WIDTH, HEIGHT), (0, HEIGHT)])
         left, top = cam.to_screen(0.0, HEIGHT)
         surface.fill((255, 255, 255), (round(left), round(top), round(WIDTH * cam.scale),
@@ -115,7 +120,6 @@ class ClassicPaddleView(View):
                        surface: pygame.Surface) -> list[Command]:
         if event.type != pygame.MOUSEMOTION:
             return []
-        area = surface.get_rect().inflate(-40, -90).move(0, 25)
-        cam = Camera.fit(area, 0.0, 0.0, WIDTH, HEIGHT, margin=0.0)
+        cam = _camera(surface)
         _, z = cam.to_world(*event.pos)
         return [("paddle", round(min(max(z, PADDLE_RANGE[0]), PADDLE_RANGE[1]), 3))]
