@@ -163,6 +163,10 @@ PITCH_TO_ZERO = 1.05
 """J_max / (pitch/D): a propeller stops thrusting a little above its geometric pitch speed"""
 
 
+EDDY_DAMPING = 0.12
+"""1/s: the low-speed eddy drag per kg of boat and m/s (a drifting boat loses 12 % of its
+speed a second, so it comes to rest about half a minute after it comes off the plane;
+chosen)"""
 PORPOISING_TRIM_DEG = 6.0
 """deg of running trim beyond which a planing hull porpoises (Day and Haag's stability limit
 for a moderate-deadrise hull sits near 6 deg at planing speeds; taken as one number here)"""
@@ -252,7 +256,10 @@ def resistance(boat: Boat, v: float) -> tuple[float, float, float]:
     line on the wetted area, ``Cf = 0.075/(log10(Re) - 2)^2`` with Re on the wetted length
     (it shortens on the plane); the wave and form drag's hump around a volume Froude number
     of 1.4, and on the plane the induced drag of the lift, weight*tan(trim); the air on the
-    topsides."""
+    topsides; and at a drift (below a volume Froude number of 1) the eddies of the transom
+    and the drive, taken as linear in the speed, ``EDDY_DAMPING*m*v``, fading out by Froude 1
+    (a simplification: with the friction line's quadratic drag alone a drifting boat would
+    take minutes to stop)."""
     if v <= 0.0:
         return 0.0, 0.0, 0.0
     p = boat.planing(v)
@@ -264,8 +271,9 @@ def resistance(boat: Boat, v: float) -> tuple[float, float, float]:
     f = boat.froude(v)
     wave = weight * boat.hump * math.exp(-(((f - 1.4) / 0.55) ** 2)) * min(f / 1.4, 1.0) ** 2
     induced = weight * math.tan(math.radians(boat.trim_deg)) * p
+    eddy = EDDY_DAMPING * boat.mass * v * (1.0 - smoothstep(0.4, 1.0, f))
     air = 0.5 * RHO_AIR * boat.cd_air * boat.frontal_area * v * v
-    return friction, wave + induced, air
+    return friction, wave + induced + eddy, air
 
 
 def thrust(boat: Boat, v: float, throttle: float = 1.0) -> tuple[float, float]:
@@ -293,16 +301,40 @@ drag, quadratic in the speed, would take it ever longer to stop)"""
 
 
 def step_speed(boat: Boat, v: float, throttle: float, dt: float) -> float:
-    """The speed after an RK4 step of ``dt`` s; never below 0, and 0 once a boat with its
-    throttle closed has slowed below STOP_SPEED (no creep)."""
-    a1 = acceleration(boat, v, throttle)
-    a2 = acceleration(boat, v + 0.5 * dt * a1, throttle)
-    a3 = acceleration(boat, v + 0.5 * dt * a2, throttle)
-    a4 = acceleration(boat, v + dt * a3, throttle)
-    new = max(v + dt * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0, 0.0)
-    if throttle <= 0.0 and new < STOP_SPEED:
+    """The speed after an RK4 step of ``dt`` s going straight ahead (:func:`step_surge`
+    with the rudder centred)."""
+    return step_surge(boat, v, throttle, 0.0, dt)
+
+
+def step_surge(boat: Boat, u: float, throttle: float, rudder_deg: float, dt: float) -> float:
+    """The speed along the heading (m/s, negative astern) after an RK4 step of ``dt`` s of
+    :func:`surge_acceleration`. A boat going ahead never ends the step astern, nor one
+    going astern ahead, unless it has thrust; with the throttle closed it is at rest once
+    slower than STOP_SPEED (no creep)."""
+    a1 = surge_acceleration(boat, u, throttle, rudder_deg)
+    a2 = surge_acceleration(boat, u + 0.5 * dt * a1, throttle, rudder_deg)
+    a3 = surge_acceleration(boat, u + 0.5 * dt * a2, throttle, rudder_deg)
+    a4 = surge_acceleration(boat, u + dt * a3, throttle, rudder_deg)
+    new = u + dt * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0
+    if u >= 0.0:
+        new = max(new, 0.0)
+    elif new > 0.0 and throttle <= 0.0:
+        new = 0.0
+    if throttle <= 0.0 and abs(new) < STOP_SPEED:
         return 0.0
     return new
+
+
+def surge_acceleration(boat: Boat, u: float, throttle: float = 1.0,
+                       rudder_deg: float = 0.0) -> float:
+    """du/dt (m/s^2) along the heading: :func:`acceleration` less the turn's drag ahead;
+    astern (after a knock) the propeller's bollard thrust against the resistance of the
+    speed, which always opposes the motion."""
+    if u >= 0.0:
+        a = acceleration(boat, u, throttle)
+        return a - turn_drag(boat, u, rudder_deg) / boat.mass if rudder_deg else a
+    push, _ = thrust(boat, 0.0, throttle)
+    return (push + sum(resistance(boat, -u))) / boat.mass
 
 
 def acceleration(boat: Boat, v: float, throttle: float = 1.0) -> float:
@@ -319,14 +351,14 @@ FOUNTAIN_LIGHTNING = Boat("Fountain Lightning", mass=9400.0, length=11.5, beam=2
                           diameter=0.42, frontal_area=4.0)
 """the book's boat (its curve fit's): calibrated by choosing its mass, power and propeller
 pitch so that at full throttle it settles at the fit's 158.7 km/h (161.0 here) and takes the
-fit's 12.96 s to 100 km/h (12.94 here); the rest are a 47 ft offshore racer's proportions"""
+fit's 12.96 s to 100 km/h (13.02 here); the rest are a 47 ft offshore racer's proportions"""
 RUNABOUT = Boat("5.6 m runabout", mass=1270.0, length=5.0, beam=2.3, power=141.7e3,
                 wot_rpm=5000.0, gear=1.86, pitch=0.70, diameter=0.29, frontal_area=2.2,
                 hump=0.22)
 """a 5.6 m runabout with a 190 hp sterndrive at 1,270 kg (boat, engine, fuel, two people):
 its propeller's pitch and diameter and the hump chosen so that it tops out at 39.9 kn (a
 test of such a boat measured 40.5 kn; Crouch's planing formula, mph = 172*sqrt(hp/lb),
-gives 38.9 kn) and planes in 2.7 s"""
+gives 38.9 kn) and planes in 2.8 s"""
 PRESETS = {"fountain-lightning": FOUNTAIN_LIGHTNING, "runabout": RUNABOUT}
 
 
@@ -375,34 +407,67 @@ def top_speed(boat: Boat, throttle: float = 1.0) -> float:
     return lo
 
 
+class CardRun:
+    """A boat test from rest at ``throttle``, run a few RK4 steps at a time (a game builds
+    one over several ticks): every step's time and speed, then :meth:`card`."""
+
+    def __init__(self, boat: Boat, throttle: float = 1.0, duration: float = 60.0,
+                 dt: float = DT) -> None:
+        self.boat, self.throttle, self.duration, self.dt = boat, throttle, duration, dt
+        self.times: list[float] = [0.0]
+        self.speeds: list[float] = [0.0]
+        """m/s"""
+        self._at: dict[str, float] = {}
+        self._t50: float | None = None
+        self._t100: float | None = None
+        self._plane: float | None = None
+
+    @property
+    def done(self) -> bool:
+        return self.times[-1] >= self.duration - 1e-9
+
+    def run(self, steps: int) -> bool:
+        """Up to ``steps`` more steps; True when the test is over."""
+        boat, dt = self.boat, self.dt
+        v, t = self.speeds[-1], self.times[-1]
+        for _ in range(steps):
+            if t >= self.duration - 1e-9:
+                break
+            nv = step_speed(boat, v, self.throttle, dt)
+            nt = t + dt
+            if self._t50 is None and nv >= 50 / 3.6 > v:
+                self._t50 = t + dt * (50 / 3.6 - v) / (nv - v)
+            if self._t100 is None and nv >= 100 / 3.6 > v:
+                self._t100 = t + dt * (100 / 3.6 - v) / (nv - v)
+            if self._plane is None and boat.planing(nv) >= 0.9:
+                self._plane = nt
+            for c in CARD_TIMES:
+                if t < c <= nt + 1e-12 and str(c) not in self._at:
+                    self._at[str(c)] = (v + (nv - v) * (c - t) / dt) * 3.6
+            v, t = nv, nt
+            self.times.append(t)
+            self.speeds.append(v)
+        return self.done
+
+    def card(self) -> TestCard:
+        """The test card (run the test to its end first)."""
+        if not self.done:
+            raise ValueError("the boat test has not run to its end yet")
+        boat = self.boat
+        f90 = 1.0 + 2.0 * _inverse_smoothstep(0.9)  # planing speed: the hull 90 % up
+        planing_v = f90 * math.sqrt(G * boat.volume ** (1.0 / 3.0))
+        top = top_speed(boat, self.throttle)
+        return TestCard(dict(self._at), self._t50, self._t100, top * 3.6, self._plane,
+                        planing_v * 3.6, thrust(boat, top, self.throttle)[1])
+
+
 def test_card(boat: Boat, throttle: float = 1.0, duration: float = 60.0,
               dt: float = DT) -> TestCard:
     """The force model's test card at ``throttle`` from rest (RK4 steps of ``dt``; times and
     speeds interpolated between the steps)."""
-    v, t = 0.0, 0.0
-    at: dict[str, float] = {}
-    t50 = t100 = plane = None
-    want = [float(c) for c in CARD_TIMES]
-    while t < duration - 1e-9:
-        nv = step_speed(boat, v, throttle, dt)
-        nt = t + dt
-
-        if t50 is None and nv >= 50 / 3.6 > v:
-            t50 = t + dt * (50 / 3.6 - v) / (nv - v)
-        if t100 is None and nv >= 100 / 3.6 > v:
-            t100 = t + dt * (100 / 3.6 - v) / (nv - v)
-        if plane is None and boat.planing(nv) >= 0.9:
-            plane = nt
-        for c in want:
-            if t < c <= nt + 1e-12 and str(int(c)) not in at:
-                at[str(int(c))] = (v + (nv - v) * (c - t) / dt) * 3.6
-        v, t = nv, nt
-    # planing speed: where the hull is 90 % up on the plane
-    f90 = 1.0 + 2.0 * _inverse_smoothstep(0.9)
-    planing_v = f90 * math.sqrt(G * boat.volume ** (1.0 / 3.0))
-    top = top_speed(boat, throttle)
-    return TestCard(at, t50, t100, top * 3.6, plane, planing_v * 3.6,
-                    thrust(boat, top, throttle)[1])
+    job = CardRun(boat, throttle, duration, dt)
+    job.run(math.ceil(duration / dt) + 1)
+    return job.card()
 
 
 def _inverse_smoothstep(y: float) -> float:
@@ -493,3 +558,92 @@ def turn_drag(boat: Boat, v: float, rudder_deg: float) -> float:
         return 0.0
     drift = DRIFT_PER_RUDDER * _check_rudder(rudder_deg)
     return boat.mass * v * v / radius * math.tan(drift)
+
+
+# --- the boat on the water: 2-D motion, the attitude -------------------------------------------
+
+YAW_LAG = 0.4
+"""s: how long the yaw rate takes to follow the rudder (a first-order lag toward the steady
+turn's v/R; chosen)"""
+SWAY_DAMPING = 2.5
+"""1/s: how fast a sideways velocity (after a knock) dies in the chines' and keel's lateral
+resistance (chosen)"""
+YAW_INERTIA = 1.0 / 12.0
+"""I = YAW_INERTIA*m*(L^2 + B^2): a uniform slab of the hull's length and beam"""
+HUMP_TRIM_DEG = 4.0
+"""deg the bow rises above its planing trim at the hump (planing hulls' trim peaks at a
+volume Froude number of about 1.6, Savitsky's and every boat test's trim curve; the size
+chosen)"""
+
+
+def running_trim(boat: Boat, v: float) -> float:
+    """deg of bow-up attitude at ``v`` m/s: level at rest, a peak of HUMP_TRIM_DEG more at
+    the hump, then the trim setting on the plane."""
+    f = boat.froude(abs(v))
+    return boat.trim_deg * boat.planing(abs(v)) + HUMP_TRIM_DEG * smoothstep(0.3, 1.2, f) \
+        * math.exp(-(max(f - 1.6, 0.0) / 0.7) ** 2)
+
+
+PLANE_STATES = ("no", "half", "full")
+
+
+def plane_state(boat: Boat, v: float) -> str:
+    """The book's three pictures for the force model: "no" plane while the hull is less
+    than 30 % of the way up (:meth:`Boat.planing`), "half" to 90 %, then "full"."""
+    p = boat.planing(abs(v))
+    return "no" if p < 0.3 else "half" if p < 0.9 else "full"
+
+
+def yaw_inertia(boat: Boat) -> float:
+    """kg*m^2 about the vertical axis (YAW_INERTIA)."""
+    return YAW_INERTIA * boat.mass * (boat.length ** 2 + boat.beam ** 2)
+
+
+@dataclass
+class Motion:
+    """A boat on the water, top-down: position (m), heading (rad, counter-clockwise from +x),
+    speed along the heading ``surge`` and to port ``sway`` (m/s), yaw rate (rad/s, to port
+    positive). Heel is ignored."""
+
+    x: float = 0.0
+    y: float = 0.0
+    heading: float = 0.0
+    surge: float = 0.0
+    sway: float = 0.0
+    yaw: float = 0.0
+
+    def velocity(self) -> tuple[float, float]:
+        """m/s in the world frame."""
+        c, s = math.cos(self.heading), math.sin(self.heading)
+        return self.surge * c - self.sway * s, self.surge * s + self.sway * c
+
+    def set_velocity(self, vx: float, vy: float) -> None:
+        """Set the world-frame velocity (after an impulse): split along and across the hull."""
+        c, s = math.cos(self.heading), math.sin(self.heading)
+        self.surge, self.sway = vx * c + vy * s, -vx * s + vy * c
+
+    def speed(self) -> float:
+        return math.hypot(self.surge, self.sway)
+
+    def values(self) -> list[float]:
+        return [self.x, self.y, self.heading, self.surge, self.sway, self.yaw]
+
+    def step(self, boat: Boat, throttle: float, rudder_deg: float, dt: float) -> None:
+        """One tick of ``dt`` s: the surge by :func:`step_surge`, the yaw rate a lag
+        (YAW_LAG) toward :func:`yaw_rate` of the new speed (reversed going astern), the
+        sway decaying (SWAY_DAMPING), and the position moved along the mean heading."""
+        self.surge = step_surge(boat, self.surge, throttle, rudder_deg, dt)
+        u = self.surge
+        target = yaw_rate(boat, abs(u), rudder_deg)
+        target = -target if u < 0.0 else target
+        self.yaw += (target - self.yaw) * (1.0 - math.exp(-dt / YAW_LAG))
+        self.sway *= math.exp(-SWAY_DAMPING * dt)
+        if abs(self.sway) < 1e-4:
+            self.sway = 0.0
+        if u == 0.0 and self.sway == 0.0 and abs(self.yaw) < 1e-4:
+            self.yaw = 0.0
+        mid = self.heading + 0.5 * self.yaw * dt
+        c, s = math.cos(mid), math.sin(mid)
+        self.x += (u * c - self.sway * s) * dt
+        self.y += (u * s + self.sway * c) * dt
+        self.heading += self.yaw * dt

@@ -339,3 +339,91 @@ def impulse_on_fixed(vx: FloatArray, vz: FloatArray, omega: FloatArray, nx: Floa
     # r = R*n; the ball gets -P: dw = (r x -P)/I
     torque = radius * (nx * p_z - nz * p_x)
     return vx - p_x / mass, vz - p_z / mass, omega - torque / inertia
+
+
+@dataclass(frozen=True)
+class Knock:
+    """Outcome of :func:`impulse_at_arm`: the body's velocity (m/s) and spin (rad/s) after
+    the impact, the impulse it took along the normal and the tangent (N*s, >= 0), and
+    whether friction stopped the contact point slipping."""
+
+    vx: float
+    vy: float
+    spin: float
+    normal_impulse: float
+    tangent_impulse: float
+    sticking: bool
+
+
+def impulse_at_arm(mass: float, inertia: float, velocity: tuple[float, float], spin: float,
+                   arm: tuple[float, float], normal: tuple[float, float], e: float,
+                   mu: float) -> Knock:
+    """A 2-D rigid body (a hull, a car) striking an immovable surface at a point off its
+    line of centres (not in the book's code, whose bodies are spheres, where the arm lies
+    along the normal).
+
+    ``arm`` is the contact point less the centre of mass (m), ``normal`` the unit line of
+    action from the body toward the surface, ``inertia`` I about the centre (kg*m^2),
+    ``spin`` counter-clockwise. ``u = v + w x r`` is the contact point's velocity; nothing
+    happens unless ``u_n = u.n > 0``. An impulse ``P`` changes it by ``K P`` with the
+    collision matrix ``K = 1/m + r_perp r_perp^T / I``, ``r_perp = (-r_y, r_x)``. The
+    impulses are applied in turn, as a game's solver does (each one can only take energy
+    out, which Newton's law with friction and a lever arm applied at once cannot promise):
+
+    1. along the normal: ``Jn = (1+e) u_n / (n.K n)``;
+    2. friction against the slip ``t`` left after it: ``Pt = |u_t| / (t.K t)`` (the slip
+       stopped), capped at ``mu*Jn`` (Coulomb: it slides);
+    3. if friction's lever has turned the point back into the surface, a last normal
+       impulse that stops it there.
+
+    Then ``v += P/m`` and ``w += (r x P)/I``. With the arm along the normal it is
+    :func:`contact_impulse` against an immovable body.
+    """
+    _check_restitution(e)
+    _check_friction(mu)
+    _check_mass("mass", mass, allow_inf=False)
+    if not (math.isfinite(inertia) and inertia > 0.0):
+        raise ValueError(f"inertia must be a finite number > 0 kg*m^2, got {inertia!r}")
+    length = math.hypot(*normal)
+    if not (math.isfinite(length) and length > 0.0):
+        raise ValueError(f"normal must be a finite non-zero vector, got {normal!r}")
+    nx, ny = normal[0] / length, normal[1] / length
+    inv_m, inv_i = 1.0 / mass, 1.0 / inertia
+    vx, vy = velocity
+    rx, ry = arm
+
+    def point() -> tuple[float, float]:
+        return vx - spin * ry, vy + spin * rx
+
+    def push(px: float, py: float) -> None:
+        nonlocal vx, vy, spin
+        vx, vy, spin = vx + px * inv_m, vy + py * inv_m, spin + (rx * py - ry * px) * inv_i
+
+    def mass_along(ax: float, ay: float) -> float:
+        lever = rx * ay - ry * ax
+        return inv_m + lever * lever * inv_i
+
+    ux, uy = point()
+    un = ux * nx + uy * ny
+    if un <= 0.0:
+        return Knock(vx, vy, spin, 0.0, 0.0, False)
+    jn = (1.0 + e) * un / mass_along(nx, ny)
+    push(-jn * nx, -jn * ny)
+    ux, uy = point()
+    un_after = ux * nx + uy * ny
+    sx, sy = ux - un_after * nx, uy - un_after * ny
+    slip = math.hypot(sx, sy)
+    pt, sticking = 0.0, slip == 0.0
+    if slip > 0.0:
+        sx, sy = sx / slip, sy / slip
+        stop = slip / mass_along(sx, sy)
+        sticking = stop <= mu * jn
+        pt = stop if sticking else mu * jn
+        push(-pt * sx, -pt * sy)
+        ux, uy = point()
+        back = ux * nx + uy * ny
+        if back > 0.0:
+            extra = back / mass_along(nx, ny)
+            push(-extra * nx, -extra * ny)
+            jn += extra
+    return Knock(vx, vy, spin, jn, pt, sticking)

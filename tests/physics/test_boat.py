@@ -174,3 +174,74 @@ def test_trim_changes_the_top_speed_and_warns_of_porpoising_past_its_limit() -> 
     high = b.Boat(**{**base.__dict__, "trim_deg": 7.0})
     assert b.porpoising(high, 20.0) and not b.porpoising(high, 1.0)
     assert not b.porpoising(base, 20.0)
+
+
+def test_a_drifting_boat_comes_to_rest_within_a_minute() -> None:
+    v, t = 15.0, 0.0
+    while v > 0.0 and t < 600.0:
+        v = b.step_speed(b.RUNABOUT, v, 0.0, 0.02)
+        t += 0.02
+    assert v == 0.0 and 20.0 < t < 60.0  # off the plane fast, then the eddies' drift
+
+
+def test_the_card_built_a_few_steps_at_a_time_is_the_card() -> None:
+    whole = b.test_card(b.RUNABOUT)
+    job = b.CardRun(b.RUNABOUT)
+    with pytest.raises(ValueError, match="not run to its end"):
+        job.card()
+    rounds = 0
+    while not job.run(37):
+        rounds += 1
+    assert rounds == 3000 // 37 and job.card() == whole
+    assert len(job.times) == len(job.speeds) == 3001
+
+
+def test_motion_straight_ahead_is_the_speed_step_and_its_integral() -> None:
+    m, v = b.Motion(heading=math.radians(30.0)), 0.0
+    for _ in range(500):
+        m.step(b.RUNABOUT, 1.0, 0.0, 1 / 60)
+        v = b.step_speed(b.RUNABOUT, v, 1.0, 1 / 60)
+        assert m.surge == v
+    assert m.heading == math.radians(30.0) and m.sway == 0.0 and m.yaw == 0.0
+    assert math.atan2(m.y, m.x) == pytest.approx(math.radians(30.0), abs=1e-12)
+
+
+def test_a_steady_turn_is_a_circle_of_the_turn_radius() -> None:
+    hull = b.RUNABOUT
+    m = b.Motion()
+    for _ in range(60 * 60):  # settle: speed and yaw steady
+        m.step(hull, 0.6, 15.0, 1 / 60)
+    radius = b.turn_radius(hull, m.surge, 15.0)
+    assert m.yaw == pytest.approx(m.surge / radius, rel=1e-6)
+    assert m.surge < b.top_speed(hull, 0.6)  # the turn's drag bleeds speed
+    # the centre of the circle, and every later point at the radius from it
+    cx = m.x - radius * math.sin(m.heading)
+    cy = m.y + radius * math.cos(m.heading)
+    for _ in range(300):
+        m.step(hull, 0.6, 15.0, 1 / 60)
+        assert math.hypot(m.x - cx, m.y - cy) == pytest.approx(radius, rel=1e-3)
+
+
+def test_a_knock_astern_is_slowed_and_stopped_without_creep() -> None:
+    m = b.Motion(surge=-3.0, sway=2.0, yaw=0.5)
+    for _ in range(60 * 60):
+        m.step(b.RUNABOUT, 0.0, 0.0, 1 / 60)
+    assert m.surge == 0.0 and m.sway == 0.0 and m.yaw == 0.0
+    vx, vy = 3.0, -4.0
+    m.set_velocity(vx, vy)
+    assert m.velocity() == pytest.approx((vx, vy))
+
+
+def test_the_bow_rises_over_the_hump_then_settles_at_the_trim() -> None:
+    hull = b.RUNABOUT
+    speeds = [i * 0.25 for i in range(121)]
+    trims = [b.running_trim(hull, v) for v in speeds]
+    assert trims[0] == 0.0
+    peak = max(range(len(trims)), key=trims.__getitem__)
+    assert 1.0 < hull.froude(speeds[peak]) < 2.5  # at the hump
+    assert trims[peak] > hull.trim_deg + 0.5
+    assert trims[-1] == pytest.approx(hull.trim_deg, abs=1e-6)  # on the plane
+    states = [b.plane_state(hull, v) for v in speeds]
+    assert states[0] == "no" and states[-1] == "full"
+    firsts = [states.index(s) for s in b.PLANE_STATES]
+    assert firsts == sorted(firsts)  # no, then half, then full

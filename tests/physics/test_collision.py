@@ -4,16 +4,18 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from physics.collision import (
     HOLLOW_SPHERE,
+    SOLID_SPHERE,
     Body,
     bounce_off_immovable,
     collide_spheres,
     contact_impulse,
     impulse_1d,
+    impulse_at_arm,
     line_of_action,
 )
 
@@ -227,3 +229,67 @@ def test_contact_never_creates_energy_and_conserves_momentum(v1, w1, v2, w2, n, 
 def test_bad_collision_parameters(call, name: str) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(ValueError, match=name):
         call()
+
+
+def _energy(m: float, inertia: float, vx: float, vy: float, w: float) -> float:
+    return 0.5 * m * (vx * vx + vy * vy) + 0.5 * inertia * w * w
+
+
+_KNOCKS = dict(
+    m=st.floats(1.0, 1e4), k=st.floats(0.05, 5.0), vx=st.floats(-30, 30),
+    vy=st.floats(-30, 30), w=st.floats(-3, 3), rx=st.floats(-4, 4), ry=st.floats(-2, 2),
+    a=st.floats(0.0, 2 * math.pi), e=st.floats(0.0, 1.0), mu=st.floats(0.0, 1.5))
+
+
+@settings(max_examples=300)
+@given(**_KNOCKS)
+def test_a_knock_at_an_arm_never_makes_energy_and_keeps_the_angular_momentum_about_the_point(
+        m: float, k: float, vx: float, vy: float, w: float, rx: float, ry: float, a: float,
+        e: float, mu: float) -> None:
+    inertia = k * m
+    n = (math.cos(a), math.sin(a))
+    knock = impulse_at_arm(m, inertia, (vx, vy), w, (rx, ry), n, e, mu)
+    before = _energy(m, inertia, vx, vy, w)
+    after = _energy(m, inertia, knock.vx, knock.vy, knock.spin)
+    assert after <= before * (1 + 1e-12) + 1e-9
+    # every impulse acts at the contact point: no moment about it
+    def about_point(vx_: float, vy_: float, w_: float) -> float:
+        return inertia * w_ + m * (-rx * vy_ + ry * vx_)
+    assert about_point(knock.vx, knock.vy, knock.spin) == pytest.approx(
+        about_point(vx, vy, w), abs=1e-7 * (1 + abs(about_point(vx, vy, w))))
+    # the point no longer moves into the surface
+    un = (knock.vx - knock.spin * ry) * n[0] + (knock.vy + knock.spin * rx) * n[1]
+    assert un <= 1e-9 * (1 + abs(vx) + abs(vy) + abs(w) * 5)
+    if mu == 0.0 and e == 1.0:
+        assert after == pytest.approx(before, rel=1e-9, abs=1e-9)
+
+
+@settings(max_examples=100)
+@given(m=st.floats(0.1, 100.0), radius=st.floats(0.01, 2.0), vx=st.floats(-20, 20),
+       vy=st.floats(-20, 20), w=st.floats(-50, 50), a=st.floats(0.0, 2 * math.pi),
+       e=st.floats(0.0, 1.0), mu=st.floats(0.0, 1.0))
+def test_a_knock_with_the_arm_along_the_normal_is_the_sphere_law(
+        m: float, radius: float, vx: float, vy: float, w: float, a: float, e: float,
+        mu: float) -> None:
+    n = (math.cos(a), math.sin(a))
+    sphere = contact_impulse(Body.make(m, (vx, vy), w, radius, SOLID_SPHERE),
+                             Body.make(math.inf, (0.0, 0.0), 0.0), n, e, mu)
+    knock = impulse_at_arm(m, SOLID_SPHERE * m * radius**2, (vx, vy), w,
+                           (radius * n[0], radius * n[1]), n, e, mu)
+    scale = 1 + abs(vx) + abs(vy) + abs(w) * radius
+    assert (knock.vx, knock.vy) == pytest.approx(tuple(sphere.body1.velocity),
+                                                 abs=1e-9 * scale)
+    assert knock.spin == pytest.approx(float(sphere.body1.spin), abs=1e-9 * scale / radius)
+    assert knock.normal_impulse == pytest.approx(sphere.normal_impulse, abs=1e-9 * scale * m)
+
+
+def test_a_knock_leaving_the_surface_is_none_and_bad_input_names_itself() -> None:
+    knock = impulse_at_arm(100.0, 50.0, (0.0, -1.0), 0.0, (1.0, 0.0), (0.0, 1.0), 0.5, 0.3)
+    assert (knock.vx, knock.vy, knock.spin, knock.normal_impulse) == (0.0, -1.0, 0.0, 0.0)
+    for kwargs, word in (({"inertia": 0.0}, "inertia"), ({"mass": -1.0}, "mass"),
+                         ({"normal": (0.0, 0.0)}, "normal"), ({"e": 1.5}, "restitution"),
+                         ({"mu": -0.1}, "mu")):
+        args = {"mass": 10.0, "inertia": 5.0, "velocity": (1.0, 0.0), "spin": 0.0,
+                "arm": (0.5, 0.0), "normal": (1.0, 0.0), "e": 0.5, "mu": 0.2, **kwargs}
+        with pytest.raises(ValueError, match=word):
+            impulse_at_arm(**args)  # type: ignore[arg-type]
