@@ -16,6 +16,8 @@ from .projectile import GAME as PROJECTILE
 from .projectile import VIEW as PROJECTILE_VIEW
 from .rocket import GAME as ROCKET
 from .rocket import VIEW as ROCKET_VIEW
+from .speedboat import GAME as SPEEDBOAT
+from .speedboat import VIEW as SPEEDBOAT_VIEW
 
 GAMES: dict[str, tuple[type[Game], type[View]]] = {
     GOLF.name: (GOLF, GOLF_VIEW),
@@ -23,6 +25,7 @@ GAMES: dict[str, tuple[type[Game], type[View]]] = {
     FREE_THROW.name: (FREE_THROW, FREE_THROW_VIEW),
     DRAG_RACE.name: (DRAG_RACE, DRAG_RACE_VIEW),
     ROCKET.name: (ROCKET, ROCKET_VIEW),
+    SPEEDBOAT.name: (SPEEDBOAT, SPEEDBOAT_VIEW),
     PADDLE.name: (PADDLE, PADDLE_VIEW),
     CLASSIC_GAME.name: (CLASSIC_GAME, CLASSIC_VIEW),
 }

@@ -23,6 +23,9 @@ buoys or a barrier asks this module, with one convention:
   stops at the wall it moves toward instead of passing through it.
 * **no direction out**: a circle dead at the centre of a shape it overlaps has
   no contact normal; up (+y) is chosen.
+* **polygons**: :class:`Hulls` sweeps a rigid convex polygon (a hull) that moves and
+  turns, in sub-steps short enough that nothing is passed through, with the same
+  conventions (normal toward the polygon, only contacts it moves into).
 * **two surfaces at once** (a corner, a V): the earliest contact wins, and at
   the same ``alpha`` the one approached fastest; :func:`move` then meets the
   other one at ``alpha = 0`` on its next pass, within the same tick.
@@ -201,6 +204,141 @@ def touching(space: pymunk.Space, center: Vec, radius: float,
         kind = surfaces.kinds.get(info.shape, "") if surfaces else ""
         out.append(Touch(normal, -min(p.distance for p in points), info.shape, kind))
     return out
+
+
+Pose = tuple[float, float, float]
+"""x (m), y (m), angle (rad, counter-clockwise): where a rigid polygon is."""
+
+
+@dataclass(frozen=True)
+class PolyHit:
+    """The first contact of a polygon's sweep (:meth:`Surfaces.sweep_polygon`): the fraction
+    of the move, the pose then, the contact point (world), the normal out of the surface
+    toward the polygon, how deep the polygon is in (m, tiny after the sweep's bisection),
+    and the shape."""
+
+    alpha: float
+    pose: Pose
+    point: Vec
+    normal: Vec
+    depth: float
+    shape: pymunk.Shape
+    kind: str
+
+
+def _place(x: float, y: float, angle: float, local: Vec) -> Vec:
+    c, s = math.cos(angle), math.sin(angle)
+    return x + c * local[0] - s * local[1], y + s * local[0] + c * local[1]
+
+
+def _local(pose: Pose, point: Vec) -> Vec:
+    x, y, angle = pose
+    c, s = math.cos(angle), math.sin(angle)
+    dx, dy = point[0] - x, point[1] - y
+    return c * dx + s * dy, -s * dx + c * dy
+
+
+def _lerp(a: Pose, b: Pose, t: float) -> Pose:
+    return (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t)
+
+
+class Hulls:
+    """Rigid polygons (a hull, a car body) swept through a :class:`Surfaces`: one pymunk
+    polygon per outline, on a body outside the space that each query moves about."""
+
+    def __init__(self, surfaces: Surfaces) -> None:
+        self.surfaces = surfaces
+        self._body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        self._shapes: dict[tuple[Vec, ...], tuple[pymunk.Poly, float]] = {}
+
+    def _shape(self, outline: Sequence[Vec]) -> tuple[pymunk.Poly, float]:
+        key = tuple((float(x), float(y)) for x, y in outline)
+        found = self._shapes.get(key)
+        if found is None:
+            if len(key) < 3:
+                raise ValueError(f"a hull outline needs 3 or more points, got {len(key)}")
+            found = self._shapes[key] = (pymunk.Poly(self._body, key),
+                                         max(math.hypot(x, y) for x, y in key))
+        return found
+
+    def touching(self, outline: Sequence[Vec], pose: Pose) -> list[tuple[Vec, Vec, float,
+                                                                          pymunk.Shape]]:
+        """Every shape the polygon ``outline`` (convex, in its own frame) overlaps at
+        ``pose``: (contact point on the polygon, normal out of the shape toward the
+        polygon, depth m > 0, shape)."""
+        shape, _ = self._shape(outline)
+        self._body.position = (pose[0], pose[1])
+        self._body.angle = pose[2]
+        shape.cache_bb()
+        out = []
+        for info in self.surfaces.space.shape_query(shape):
+            cps = info.contact_point_set
+            n = cps.normal  # from the polygon toward the shape
+            for p in cps.points:
+                # the depth from the points (pymunk's sign of ``distance`` differs between
+                # its polygon-circle and polygon-polygon cases)
+                depth = (p.point_a.x - p.point_b.x) * n.x + (p.point_a.y - p.point_b.y) * n.y
+                if depth > 0.0:
+                    normal = self.surfaces._normal(info.shape, -n)
+                    out.append(((float(p.point_a.x), float(p.point_a.y)), normal, depth,
+                                info.shape))
+        return out
+
+    def _approaching(self, outline: Sequence[Vec], start: Pose, end: Pose, at: Pose,
+                     ) -> tuple[Vec, Vec, float, pymunk.Shape] | None:
+        """The deepest contact at pose ``at`` whose point moves into its shape on the way
+        from ``start`` to ``end`` (a polygon leaving a surface, or sliding along it, is
+        free to)."""
+        best = None
+        for point, normal, depth, shape in self.touching(outline, at):
+            local = _local(at, point)
+            a, b = _place(*start, local), _place(*end, local)
+            if (b[0] - a[0]) * normal[0] + (b[1] - a[1]) * normal[1] >= 0.0:
+                continue
+            if best is None or depth > best[2]:
+                best = (point, normal, depth, shape)
+        return best
+
+    def sweep(self, outline: Sequence[Vec], start: Pose, end: Pose, max_step: float,
+              ) -> PolyHit | None:
+        """The first contact of the polygon ``outline`` moved (and turned) from pose
+        ``start`` to ``end``, or None.
+
+        The move is looked at in sub-steps in which no point of the polygon travels more
+        than ``max_step`` m (choose it below the thinnest thing to be hit, and below the
+        polygon's own half width, and nothing can be passed through), then the first
+        overlapping sub-step is bisected to a pose only a hair inside (1/1024 of a
+        sub-step). Only contacts the polygon moves into count; at ``alpha = 0`` an overlap
+        it is already moving into is a hit. Deterministic: pymunk is only queried.
+        """
+        if not max_step > 0.0:
+            raise ValueError(f"max_step must be > 0 m, got {max_step!r}")
+        _, reach = self._shape(outline)
+        travel = math.hypot(end[0] - start[0], end[1] - start[1]) + abs(end[2] - start[2]) \
+            * reach
+        steps = max(1, math.ceil(travel / max_step))
+        found = self._approaching(outline, start, end, start)
+        lo, hi = 0.0, 0.0
+        if found is None:
+            for k in range(1, steps + 1):
+                hi = k / steps
+                found = self._approaching(outline, start, end, _lerp(start, end, hi))
+                if found is not None:
+                    break
+                lo = hi
+            else:
+                return None
+            for _ in range(10):
+                mid = 0.5 * (lo + hi)
+                inside = self._approaching(outline, start, end, _lerp(start, end, mid))
+                if inside is None:
+                    lo = mid
+                else:
+                    hi, found = mid, inside
+        assert found is not None
+        point, normal, depth, shape = found
+        return PolyHit(hi, _lerp(start, end, hi), point, normal, depth, shape,
+                       self.surfaces.kinds.get(shape, ""))
 
 
 Respond = Callable[[Hit], "Vec | None"]

@@ -304,7 +304,7 @@ def gauge(surface: pygame.Surface, center: tuple[int, int], radius: int, value: 
                          3)
     pygame.draw.line(surface, ACCENT, center, at(value, radius - 10), 3)
     pygame.draw.circle(surface, ACCENT, center, 5)
-    text(surface, f"{value:.0f} {unit}", (cx, cy + radius // 2), 16, anchor="center",
+    text(surface, f"{value:.0f} {unit}", (cx, cy + round(0.74 * radius)), 16, anchor="center",
          bold=True)
     return rect
 

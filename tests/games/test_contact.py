@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from games.engine.contact import SKIN, Hit, Surfaces, move
+from games.engine.contact import SKIN, Hit, Hulls, Surfaces, move
 
 R = 0.1
 
@@ -73,3 +73,46 @@ def test_a_ball_never_leaves_a_closed_box(x: float, y: float, speed: float, angl
         assert -5.0 + R - 1e-6 <= center[1] <= 5.0 - R + 1e-6
         gap = math.hypot(max(abs(center[0]) - 0.5, 0.0), max(abs(center[1]) - 0.5, 0.0))
         assert gap >= R - 1e-6, f"{R - gap:.2e} m inside the block"
+
+
+HULL = ((-2.5, -1.0), (1.2, -1.0), (2.8, 0.0), (1.2, 1.0), (-2.5, 1.0))
+
+
+@settings(max_examples=150)
+@given(y=st.floats(-1.2, 1.2), angle=st.floats(-0.6, 0.6), length=st.floats(12.0, 500.0))
+def test_a_hull_never_passes_a_thin_wall_or_a_post_in_one_long_move(
+        y: float, angle: float, length: float) -> None:
+    world = Surfaces()
+    world.segment((10.0, -20.0), (10.0, 20.0), "wall")
+    world.circle((6.0, y), 0.5, "post")
+    hulls = Hulls(world)
+    start = (0.0, 0.0, angle)
+    end = (length, 0.0, angle + 0.2)
+    hit = hulls.sweep(HULL, start, end, 0.4)
+    assert hit is not None
+    x, hy, a = hit.pose
+    assert x < 10.0 and 0.0 <= hit.depth < 0.4 / 1000
+    assert hulls.touching(HULL, (x + hit.normal[0] * (hit.depth + SKIN),
+                                 hy + hit.normal[1] * (hit.depth + SKIN), a)) == [] or \
+        hit.kind == "post"  # pushed out along the normal it is clear (of a wall)
+    if abs(y) < 0.8:
+        assert hit.kind == "post"  # the post in its path comes first
+
+
+def test_a_hull_leaving_a_wall_it_touches_is_free_and_turning_into_a_post_hits() -> None:
+    world = Surfaces()
+    world.segment((-10.0, 1.0), (10.0, 1.0), "dock")
+    hulls = Hulls(world)
+    touching = (0.0, 0.0 + 1e-3, 0.0)  # its side 1 mm into the dock
+    assert hulls.touching(HULL, touching)
+    assert hulls.sweep(HULL, touching, (0.0, -1.0, 0.0), 0.3) is None  # leaving: free
+    assert hulls.sweep(HULL, touching, (5.0, 0.0 + 1e-3, 0.0), 0.3) is None  # along it
+    into = hulls.sweep(HULL, touching, (0.0, 0.5, 0.0), 0.3)
+    assert into is not None and into.alpha == 0.0 and into.normal == pytest.approx((0, -1))
+    world.circle((2.5, -4.2), 0.3, "post")
+    turned = hulls.sweep(HULL, (0.0, -3.0, 0.0), (0.0, -3.0, -0.6), 0.2)  # turning on the spot
+    assert turned is not None and turned.kind == "post" and 0.0 < turned.alpha < 1.0
+    with pytest.raises(ValueError, match="max_step"):
+        hulls.sweep(HULL, touching, touching, 0.0)
+    with pytest.raises(ValueError, match="3 or more"):
+        hulls.sweep(((0.0, 0.0), (1.0, 0.0)), touching, touching, 0.1)

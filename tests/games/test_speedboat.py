@@ -1,0 +1,266 @@
+"""Speedboat: golden replays (a clean slalom, a run with a collision), the courses and their
+files, buoys rounded and missed, hits through the contact module and the physics layer's
+impulse, no tunnelling at top speed, the ghost, the results and the boat-test screen."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from typing import Any
+
+import pygame
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from games.engine import assets
+from games.engine import replay as rp
+from games.engine.frame import draw_frame
+from games.engine.loop import Session
+from games.registry import lookup
+from games.speedboat.course import parse_course
+from games.speedboat.model import MISSED_S, PENALTY_S, Speedboat
+from games.speedboat.view import SpeedboatView
+from physics import boat as pb
+
+from .boatbot import drive
+from .conftest import REPLAYS
+from .test_data_files import JUNK, _one_line_or_fine, _paths, _set
+
+SLALOM = json.loads((assets.asset_dir() / "buoy_courses" / "slalom.json").read_text())
+
+
+def golden(name: str) -> dict[str, Any]:
+    return rp.run(rp.load(REPLAYS / name, lookup), lookup).summary
+
+
+def test_golden_clean_slalom_then_its_ghost() -> None:
+    s = golden("speedboat_slalom_clean.json")
+    (run,) = s["runs"]
+    assert run["hits"] == 0 and run["missed"] == 0 and run["penalty_s"] == 0.0
+    splits = run["splits_s"]
+    assert len(splits) == 6 and splits == sorted(splits) and splits[0] > 0.0
+    assert splits[-1] < run["time_s"] < 60.0 and s["best_total_s"] == run["total_s"]
+    assert 60.0 < run["top_speed_kmh"] < 75.0  # the runabout's, never over its 73.8 top
+    assert s["phase"] == "ready" and s["plane"] == "full"  # run 2 under way, on the plane
+
+
+def test_golden_run_with_a_collision() -> None:
+    s = golden("speedboat_slalom_collision.json")
+    (run,) = s["runs"]
+    assert run["knocks"][0] == "buoy" and run["hits"] == len(run["knocks"])
+    assert run["penalty_s"] == sum(PENALTY_S[k] for k in run["knocks"]) + \
+        MISSED_S * run["missed"]
+    assert run["total_s"] > golden("speedboat_slalom_clean.json")["runs"][0]["total_s"]
+
+
+# --- the courses --------------------------------------------------------------------------
+def test_the_shipped_courses_load_and_each_is_driven_round() -> None:
+    names = assets.data_names("buoy_courses")
+    assert {"slalom", "oval", "harbour"} <= set(names)
+    for name in ("oval", "harbour"):
+        game = Speedboat({"course": name})
+        session = Session(game, 0)
+        drive(session)
+        (run,) = game.results
+        assert run.missed == 0 and len(run.splits_s) == len(game.course.buoys)
+        assert all(s is not None for s in run.splits_s)
+        assert run.time_s < 1.5 * game.course.par_s
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"size": [50, 50]}, "size[0] must be in [100, 5000]"),
+    ({"buoys": [{"at": [160, 120], "pass": "left"}]}, "buoys[0].pass must be one of port,"
+                                                       " starboard"),
+    ({"buoys": [{"at": [900, 120], "pass": "port"}]}, "buoys[0].at must lie on the water"),
+    ({"buoys": [{"at": [300, 20], "pass": "port"}]}, "buoys[0].at is on land"),
+    ({"start": {"a": [70, 92], "b": [70, 148], "heading": 90}}, "start.heading must cross"),
+    ({"boat": {"at": [100, 120], "heading": 0}}, "boat must start behind the start gate"),
+    ({"buoys": [{"at": [75, 120], "pass": "port"}]}, "less than 10 m"),
+    ({"colour": "red"}, "unknown key 'colour'"),
+])
+def test_a_bad_course_is_one_line_naming_the_file_and_the_field(change: dict[str, Any],
+                                                                message: str) -> None:
+    bad = {**copy.deepcopy(SLALOM), **change}
+    with pytest.raises(ValueError) as err:
+        parse_course(bad, "mine.json", "mine")
+    text = str(err.value)
+    assert text.startswith("mine.json: ") and message in text and "\n" not in text
+
+
+@settings(max_examples=100, suppress_health_check=[HealthCheck.too_slow], deadline=None)
+@given(st.data())
+def test_a_course_file_with_any_field_replaced(data: st.DataObject) -> None:
+    path = data.draw(st.sampled_from(_paths(SLALOM)))
+    bad = _set(SLALOM, path, data.draw(JUNK))
+    course = _one_line_or_fine(lambda d: parse_course(d, "my.json", "my"), bad, "my.json")
+    if course is not None:  # accepted: then it plays and stays finite
+        game = Speedboat()
+        game.course = course
+        session = Session(game, 0)
+        for tick in range(300):
+            session.tick([("throttle_up", True), ("port", True)] if tick == 0 else [])
+        assert game.finite()
+
+
+# --- rounding and missing -------------------------------------------------------------------
+def _straight(game: Speedboat, y: float, ticks: int) -> None:
+    """Full throttle along the slalom's line at height ``y`` from behind the start."""
+    game.player.motion.y = y
+    game.step([("throttle_up", True)], game.dt)
+    for _ in range(ticks):
+        game.step([], game.dt)
+
+
+def test_a_buoy_passed_on_the_wrong_side_is_missed_and_costs_ten_seconds() -> None:
+    game = Speedboat.new()
+    _straight(game, 128.0, 60 * 12)  # north of the line: buoy 1 is left to port (south)
+    assert game.phase == "racing" and game.splits[0] is None
+    assert game.missed >= 1 and game.penalty == MISSED_S * game.missed
+
+
+def test_a_buoy_rounded_on_its_side_gives_a_split() -> None:
+    game = Speedboat.new()
+    _straight(game, 112.0, 60 * 12)  # south of the line: buoy 1 to port, rounded
+    assert game.splits and game.splits[0] is not None and game.missed == 0
+    assert 0.0 < game.splits[0] < game.clock
+
+
+# --- hits and tunnelling -----------------------------------------------------------------------
+def test_ramming_a_buoy_costs_speed_and_a_penalty_once() -> None:
+    game = Speedboat.new()
+    _straight(game, 120.0, 1)
+    before = None
+    for _ in range(60 * 20):
+        speed = game.player.motion.speed()
+        game.step([], game.dt)
+        if "hit" in game.events:
+            before = speed
+            break
+    assert before is not None and before > 10.0
+    after = game.player.motion.speed()
+    assert after < 0.7 * before  # the knock's impulse
+    assert game.hits == 1 and game.penalty == PENALTY_S["buoy"]
+    for _ in range(20):  # grinding on it within a second is the same hit
+        game.step([], game.dt)
+    assert game.hits == 1
+    buoy = game.course.buoys[0]
+    assert not game.hulls.touching(game.player.outline, game.player.pose) or \
+        all(d < 0.01 for _, _, d, _ in game.hulls.touching(game.player.outline,
+                                                             game.player.pose))
+    assert game.player.motion.x < buoy.at[0]  # never through it
+
+
+@pytest.mark.parametrize("offset", [-1.5, -0.9, -0.3, 0.0, 0.4, 1.1, 1.6])
+def test_no_tunnelling_through_a_buoy_at_top_speed(offset: float) -> None:
+    game = Speedboat.new(settings={"boat": "fountain-lightning"})
+    top = pb.top_speed(game.player.boat)
+    buoy = game.course.buoys[0]
+    m = game.player.motion
+    m.x, m.y, m.heading, m.surge = buoy.at[0] - 30.0, buoy.at[1] + offset, 0.0, top
+    game.player.helm.throttle = 1.0
+    hit = False
+    outline = game.player.outline
+    for _ in range(60):
+        game.step([("throttle", 1.0)], game.dt)
+        hit = hit or "hit" in game.events
+        deepest = max((d for _, _, d, shape in game.hulls.touching(outline, game.player.pose)
+                       if game.surfaces.kinds[shape] == "buoy"), default=0.0)
+        assert deepest < 0.01  # never inside the buoy more than a centimetre
+    assert hit  # a glancing blow spins the boat off; a square one stops it short
+    if abs(offset) <= 0.3:
+        assert m.x < buoy.at[0]
+
+
+# --- the ghost, the results, the boat test --------------------------------------------------
+def test_the_ghost_is_the_best_run_again_tick_for_tick() -> None:
+    game = Speedboat()
+    session = Session(game, 0)
+    track: list[list[float]] = []
+    original = session.tick
+
+    def tick(commands: Any) -> None:
+        original(commands)
+        track.append(game.player.motion.values())
+    session.tick = tick  # type: ignore[method-assign]
+    drive(session)
+    best = game.results[0]
+    assert game.best() is best and game.high_score() is not None
+    session.tick = original  # type: ignore[method-assign]
+    session.tick([("go", None)])
+    assert game.ghost is not None and game.phase == "ready" and game.runs == 2
+    for i in range(len(track) - 1):
+        session.tick([])
+        assert game.ghost.motion.values() == track[i + 1]
+    assert game.ghost_visible()
+    session.tick([("ghost", None)])
+    assert not game.ghost_visible()
+
+
+def test_the_boat_test_screen_builds_the_card_over_ticks() -> None:
+    game = Speedboat.new(settings={"load": 300.0})
+    assert game.player.boat.mass == pb.RUNABOUT.mass + 300.0
+    game.step([("test", None)], game.dt)
+    ticks = 1
+    while game.card is None:
+        game.step([], game.dt)
+        ticks += 1
+    assert 10 < ticks < 100
+    assert game.card == pb.test_card(game.player.boat)
+    assert game.player.motion.values()[:2] == list(game.course.boat_at)  # paused on the water
+    assert game.curves is not None
+    speeds, thrusts, parts = game.curves
+    assert thrusts[0] > sum(parts[0]) and thrusts[-1] < sum(parts[-1])  # past the top speed
+    pressure = [p[1] for p in parts]
+    hump = max(range(len(pressure)), key=pressure.__getitem__)
+    assert 0 < hump < len(pressure) - 1 and pressure[hump] > 1.5 * pressure[-1]
+    assert speeds[hump] * 3.6 < game.card.planing_speed_kmh  # the hump below planing speed
+    game.step([("trim_up", None)], game.dt)  # a new trim, a new card
+    assert game.card is None and game.player.boat.trim_deg == pb.RUNABOUT.trim_deg + 0.5
+
+
+def test_trim_is_bounded_and_heavier_is_slower() -> None:
+    game = Speedboat.new()
+    for _ in range(30):
+        game.step([("trim_up", None)], game.dt)
+    assert game.player.helm.trim == 8.0 and pb.porpoising(game.player.boat, 20.0)
+    light = Speedboat.new()
+    heavy = Speedboat.new(settings={"load": 600.0})
+    for g in (light, heavy):
+        g.step([("throttle_up", True)], g.dt)
+        for _ in range(60 * 12):
+            g.step([], g.dt)
+    assert heavy.player.motion.x < light.player.motion.x
+
+
+def test_the_view_draws_every_screen_and_the_lever_takes_the_mouse() -> None:
+    pygame.init()
+    game = Speedboat()
+    session = Session(game, 0)
+    view = SpeedboatView(game)
+    surface = pygame.Surface((1280, 720))
+    for _ in range(120):
+        session.tick([("throttle_up", True)] if game.ticks == 0 else [])
+    draw_frame(view, surface)
+    lever = view._lever
+    assert lever.height > 0
+    event = pygame.event.Event(pygame.MOUSEBUTTONDOWN, button=1,
+                               pos=(lever.centerx, lever.top + lever.height // 4))
+    (command,) = view.mouse_commands(event, surface)
+    assert command[0] == "throttle" and command[1] == pytest.approx(0.75, abs=0.02)
+    session.tick([command])
+    assert game.player.helm.throttle == pytest.approx(0.75 + game.dt * 0.8, abs=0.03)
+    for commands in ([("test", None)], [], [("test", None)]):
+        session.tick(commands)
+        draw_frame(view, surface)
+    draw_frame(view, pygame.Surface((800, 600)))
+    # the hull is drawn where the camera puts the boat: white, on blue water
+    m = game.player.motion
+    bow = 0.3 * game.hull.length
+    x, y = view.camera(surface).to_screen(m.x + bow * math.cos(m.heading),
+                                          m.y + bow * math.sin(m.heading))
+    assert min(surface.get_at((round(x), round(y)))[:3]) > 200
+    ahead = view.camera(surface).to_screen(game.player.motion.x + 40, game.player.motion.y + 20)
+    r, g, b, _ = surface.get_at((round(ahead[0]), round(ahead[1])))
+    assert b > r and b > g
