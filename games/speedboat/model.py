@@ -68,6 +68,8 @@ BOATS = tuple(pb.PRESETS)
 DRIVE = ("throttle_up", "throttle_down", "port", "starboard", "trim_up", "trim_down",
          "throttle")
 """the commands that drive the boat (a run's log, which its ghost replays)"""
+HELD = frozenset(DRIVE[:4])
+"""the drive commands that are held"""
 
 
 def hull_outline(boat: pb.Boat) -> tuple[tuple[float, float], ...]:
@@ -89,7 +91,7 @@ class Helm:
         self.holds: set[str] = set()
 
     def command(self, name: str, value: CommandValue) -> None:
-        if name in ("throttle_up", "throttle_down", "port", "starboard"):
+        if name in HELD:
             if value:
                 self.holds.add(name)
             else:
@@ -282,6 +284,9 @@ class Speedboat(Game):
         self.finish_time: float | None = None
         self._last_hit: dict[int, float] = {}
         self._plane = "no"
+        for name in sorted(self.holds & HELD):  # keys still down drive the new boat too
+            self.player.helm.command(name, True)
+            self.log.append((0, name, True))
         self.wake: deque[tuple[float, float, float, float]] = deque(maxlen=WAKE_POINTS)
         """the stern's track: x, y (m), speed (m/s), heading (rad), every WAKE_EVERY ticks"""
         self.say(f"{self.course.name}: through the start gate")

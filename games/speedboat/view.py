@@ -34,6 +34,10 @@ BASE_PX_PER_M = 9.0
 LOOK_AHEAD_S = 1.2
 """the camera leads the boat by this much of its travel"""
 TILE = 160
+SIDE_Z = 2.0
+"""the side view's heights are drawn this many times its lengths (a draft is a few pixels)"""
+PORPOISE_DEG = 1.5
+"""deg the side view's bow bobs while the hull porpoises"""
 
 
 class SpeedboatView(View):
@@ -272,7 +276,7 @@ class SpeedboatView(View):
         _, rpm = pb.thrust(boat, max(m.surge, 0.0), helm.throttle)
         radius = w.px(72)
         w.gauge(surface, (dash.left + w.px(330), dash.centery), radius, rpm, 6000.0,
-                "rpm x 1000", "rpm", boat.wot_rpm, step=1000.0)
+                "x1000", "rpm", boat.wot_rpm, step=1000.0)
         # the throttle lever
         lever = pygame.Rect(dash.left + w.px(420), dash.top + w.px(16), w.px(26),
                             dash.height - w.px(40))
@@ -303,6 +307,8 @@ class SpeedboatView(View):
                    (255, 120, 90), bold=True)
         side = pygame.Rect(rud.right + w.px(30), dash.top + w.px(14), w.px(260),
                            dash.height - w.px(28))
+        if warn:  # porpoising: the bow bobs
+            trim += PORPOISE_DEG * math.sin(g.ticks * 0.4)
         self._side_view(surface, side, boat, m.surge, trim)
         friction, pressure, air = pb.resistance(boat, speed)
         lines = [f"{boat.name}, {boat.mass:,.0f} kg", f"draft at rest {boat.draft:.2f} m",
@@ -318,42 +324,42 @@ class SpeedboatView(View):
 
     def _side_view(self, surface: pygame.Surface, rect: pygame.Rect, boat: pb.Boat,
                    v: float, trim_deg: float) -> None:
-        """The hull from the side on its waterline: it sits at its draft at rest, rises as
-        it planes, bow up by the running trim."""
+        """The hull from the side on its waterline (heights SIDE_Z times the lengths): it
+        sits at its draft at rest, rises as it planes, bow up by the running trim; the water
+        is drawn over what is under it."""
         surface.fill((20, 30, 44), rect)
-        waterline = rect.top + rect.height * 0.58
-        pygame.draw.rect(surface, WATER, (rect.left, waterline, rect.width,
-                                          rect.bottom - waterline))
-        scale = rect.width * 0.75 / (1.12 * boat.length)
+        waterline = rect.top + rect.height * 0.7
+        scale = rect.width * 0.7 / (1.12 * boat.length)
         length = 1.12 * boat.length
-        depth = max(boat.draft * 2.2, 0.5)
+        depth = max(boat.draft * 1.6, 0.45)
         rise = 0.75 * boat.draft * boat.planing(abs(v))
-        profile = [(-0.5 * length, -boat.draft), (0.15 * length, -boat.draft),
-                   (0.5 * length, 0.55 * depth), (0.35 * length, 0.8 * depth),
-                   (-0.5 * length, 0.7 * depth)]
+        dr, fb = boat.draft, depth
+        profile = [(-0.5 * length, -dr), (0.2 * length, -dr), (0.44 * length, 0.35 * fb),
+                   (0.5 * length, fb), (-0.5 * length, 0.75 * fb)]
+        stripe = [(-0.5 * length, 0.45 * fb), (0.47 * length, 0.72 * fb)]
+        screen = [(-0.02 * length, 0.85 * fb), (-0.1 * length, 1.55 * fb)]
+        head = (-0.22 * length, 1.35 * fb)
         a = math.radians(trim_deg)
         ca, sa = math.cos(a), math.sin(a)
-        # turn about the transom's bottom, which stays in the water
-        px, pz = profile[0]
-        pts = []
-        for x, z in profile:
+        px, pz = profile[0]  # turn about the transom's bottom, which stays in the water
+
+        def to(x: float, z: float) -> tuple[float, float]:
             dx, dz = x - px, z - pz
             rx, rz = px + dx * ca - dz * sa, pz + dx * sa + dz * ca + rise
-            pts.append((rect.centerx + rx * scale, waterline - rz * scale))
+            return rect.centerx + rx * scale, waterline - rz * scale * SIDE_Z
+
+        pts = [to(x, z) for x, z in profile]
         pygame.draw.polygon(surface, HULL, pts)
-        pygame.draw.polygon(surface, STRIPE, pts, 2)
-        pygame.draw.line(surface, STRIPE, pts[0], pts[2], 3)  # the chine
-        # the windscreen and the driver, on the deck
-        deck = (pts[3][0] + (pts[4][0] - pts[3][0]) * 0.35,
-                pts[3][1] + (pts[4][1] - pts[3][1]) * 0.35)
-        up, back = (-sa * scale, -ca * scale), (-ca * scale, sa * scale)
-        pygame.draw.line(surface, (150, 200, 230), deck, (deck[0] + 0.45 * up[0] + 0.25 * back[0],
-                                                          deck[1] + 0.45 * up[1] + 0.25 * back[1]),
-                         3)
-        head = (deck[0] + 0.7 * back[0] + 0.4 * up[0], deck[1] + 0.7 * back[1] + 0.4 * up[1])
-        pygame.draw.circle(surface, (240, 200, 60), head, max(2, round(0.16 * scale)))
+        pygame.draw.line(surface, STRIPE, to(*stripe[0]), to(*stripe[1]), 3)
+        pygame.draw.polygon(surface, (40, 40, 40), pts, 1)
+        pygame.draw.line(surface, (150, 200, 230), to(*screen[0]), to(*screen[1]), 3)
+        pygame.draw.circle(surface, (240, 200, 60), to(*head), max(2, round(0.2 * scale)))
+        below = pygame.Rect(rect.left, round(waterline), rect.width,
+                            rect.bottom - round(waterline))
+        surface.blit(_water_glass(below.size), below)
         pygame.draw.line(surface, FOAM, (rect.left, waterline), (rect.right, waterline), 1)
-        w.text(surface, f"{trim_deg:.1f} deg bow up", (rect.left + 4, rect.top + 2), 12)
+        w.text(surface, f"{trim_deg:.1f} deg bow up", (rect.left + 4, rect.bottom - 2), 12,
+               anchor="bottomleft")
 
     def _map(self, surface: pygame.Surface) -> None:
         g = self.game
@@ -488,6 +494,14 @@ def _shrink(poly: tuple[tuple[float, float], ...], by: float,
         k = (d - by) / d
         out.append((cx + (x - cx) * k, cy + (y - cy) * k))
     return tuple(out)
+
+
+@lru_cache(maxsize=8)
+def _water_glass(size: tuple[int, int]) -> pygame.Surface:
+    """Water seen from the side, translucent: the hull below the waterline shows through."""
+    glass = pygame.Surface(size, pygame.SRCALPHA)
+    glass.fill((*WATER, 190))
+    return glass
 
 
 @lru_cache(maxsize=4)

@@ -20,7 +20,7 @@ from games.engine.frame import draw_frame
 from games.engine.loop import Session
 from games.registry import lookup
 from games.speedboat.course import parse_course
-from games.speedboat.model import MISSED_S, PENALTY_S, Speedboat
+from games.speedboat.model import HELD, MISSED_S, PENALTY_S, Speedboat
 from games.speedboat.view import SpeedboatView
 from physics import boat as pb
 
@@ -188,8 +188,10 @@ def test_the_ghost_is_the_best_run_again_tick_for_tick() -> None:
     best = game.results[0]
     assert game.best() is best and game.high_score() is not None
     session.tick = original  # type: ignore[method-assign]
+    held = set(game.holds)
     session.tick([("go", None)])
     assert game.ghost is not None and game.phase == "ready" and game.runs == 2
+    assert held and game.player.helm.holds == held & HELD  # the keys still down drive on
     for i in range(len(track) - 1):
         session.tick([])
         assert game.ghost.motion.values() == track[i + 1]
