@@ -209,8 +209,8 @@ class Speedboat(Game):
         CommandSpec("trim_down", "press", "trim in: bow down 0.5 deg", ("q",)),
         CommandSpec("throttle", "value", "set the throttle lever (0 idle to 1 full)",
                     key_values=(("0", 0.0), ("5", 0.5), ("9", 1.0)), low=0.0, high=1.0),
-        CommandSpec("go", "press", "after the finish: the next run (against the best's ghost)",
-                    ("space", "return")),
+        CommandSpec("go", "press", "the next run, against the best's ghost (during a run:"
+                    " abandon it and start again)", ("space", "return")),
         CommandSpec("test", "press", "the boat-test screen: test card and curves", ("t",)),
         CommandSpec("ghost", "press", "show or hide the best run's ghost", ("g",)),
     )
@@ -237,7 +237,8 @@ class Speedboat(Game):
         "deep, climbs the hump, then planes (the HUD shows it). E/Q trim the bow up or down:",
         "4 deg is about right; past 6 deg it porpoises. A red buoy is left to port (on your",
         "left), a green one to starboard. Hits cost 1-2 s, a missed buoy 10 s. After the",
-        "finish, Space races the best run's ghost. T: the boat-test card and curves.",
+        "finish, Space races the best run's ghost (during a run it starts again).",
+        "T: the boat-test card and curves.",
     )
     demo = ((0, "throttle_up", True), (150, "port", True), (170, "port", False))
     demo_ticks = 240
@@ -296,8 +297,11 @@ class Speedboat(Game):
         if name in DRIVE:
             self.player.helm.command(name, value)
             self.log.append((self.run_ticks, name, value))
-        elif name == "go" and self.phase == "finished":
+        elif name == "go" and self.phase != "ready":
+            abandoned = self.phase == "racing"
             self._new_run()
+            if abandoned:
+                self.say("Run abandoned: back to the start")
         elif name == "test":
             self.show_test = not self.show_test
         elif name == "ghost":
@@ -474,7 +478,9 @@ class Speedboat(Game):
         best = self.best()
         if best is None or self.phase != "finished":
             return None
-        return Score(f"speedboat {self.course.name} ({self.setting('boat', str)})",
+        load = self.setting("load", float)
+        extra = f", +{load:g} kg" if load else ""
+        return Score(f"speedboat {self.course.name} ({self.setting('boat', str)}{extra})",
                      best.total_s, False, "s with penalties")
 
     def state_values(self) -> list[float]:

@@ -61,14 +61,18 @@ class SpeedboatView(View):
 
     # --- the whole frame ---------------------------------------------------------------
     def camera(self, surface: pygame.Surface) -> Camera:
-        """Following the player's boat: ahead of it by LOOK_AHEAD_S of its travel, zoomed
+        """Following the player's boat over the water above the dash: ahead of it by
+        LOOK_AHEAD_S of its travel (at most a third of the way to the view's edge), zoomed
         out as it speeds up (a function of the state alone, so a replay's frames agree)."""
         g = self.game
         m = g.player.motion
         vx, vy = m.velocity()
         scale = BASE_PX_PER_M * surface.get_height() / 720 / (1.0 + m.speed() / 60.0)
-        return Camera(surface.get_rect(), scale,
-                      (m.x + vx * LOOK_AHEAD_S, m.y + vy * LOOK_AHEAD_S))
+        view = pygame.Rect(0, 0, surface.get_width(), surface.get_height() - self.dash_height)
+        lead_x, lead_y = vx * LOOK_AHEAD_S, vy * LOOK_AHEAD_S
+        most = min(view.width, view.height) / scale / 3.0
+        k = min(1.0, most / max(math.hypot(lead_x, lead_y), 1e-9))
+        return Camera(view, scale, (m.x + lead_x * k, m.y + lead_y * k))
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         w.set_ui_scale(surface)

@@ -256,7 +256,6 @@ def test_the_view_draws_every_screen_and_the_lever_takes_the_mouse() -> None:
     for commands in ([("test", None)], [], [("test", None)]):
         session.tick(commands)
         draw_frame(view, surface)
-    draw_frame(view, pygame.Surface((800, 600)))
     # the hull is drawn where the camera puts the boat: white, on blue water
     m = game.player.motion
     bow = 0.3 * game.hull.length
@@ -266,3 +265,17 @@ def test_the_view_draws_every_screen_and_the_lever_takes_the_mouse() -> None:
     ahead = view.camera(surface).to_screen(game.player.motion.x + 40, game.player.motion.y + 20)
     r, g, b, _ = surface.get_at((round(ahead[0]), round(ahead[1])))
     assert b > r and b > g
+    draw_frame(view, pygame.Surface((800, 600)))
+
+
+def test_space_during_a_run_starts_it_again_and_keeps_the_results() -> None:
+    game = Speedboat.new()
+    game.step([("go", None)], game.dt)  # at the start: nothing to abandon
+    assert game.runs == 1
+    _straight(game, 112.0, 60 * 6)
+    assert game.phase == "racing"
+    game.step([("go", None)], game.dt)
+    assert game.runs == 2 and game.phase == "ready" and game.results == []
+    assert game.player.motion.values()[:2] == pytest.approx(list(game.course.boat_at),
+                                                            abs=1e-3)  # one tick from rest
+    assert game.message.startswith("Run abandoned")
