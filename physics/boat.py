@@ -31,8 +31,10 @@ not in the book's code, whose boat has no forces): a propeller turned by the eng
 (its rpm found where the power it absorbs is the engine's), skin friction by the ITTC-1957
 line on a wetted area that shrinks as the hull climbs onto the plane, the hump of wave and
 form drag below planing speed and the lift's induced drag on the plane, air drag on the
-topsides; the static draft from Archimedes; steady turns in 2-D (:func:`turn_radius`,
-:func:`yaw_rate`, :func:`turn_drag`), heel ignored.
+topsides, a drifting hull's eddies; the static draft from Archimedes; steady turns in 2-D
+(:func:`turn_radius`, :func:`yaw_rate`, :func:`turn_drag`), heel ignored; the boat on the
+water (:class:`Motion`: the surge by RK4, the yaw rate lagging toward the turn's v/R, a
+sideways knock dying away) and its attitude (:func:`running_trim`, :func:`plane_state`).
 
 Copy: this file alone (the standard library is its only need).
 """

@@ -33,6 +33,11 @@ rolling); beyond it, it slides. For a solid sphere (``I = 2/5 m R^2``)
 hitting a fixed surface the sticking impulse is ``(2/7)*m*u_t``: the factor
 of the book's club-ball impact.
 
+A 2-D rigid body striking a fixed surface at a point off its line of centres (a hull
+against a buoy) is :func:`impulse_at_arm` (not in the book either): the normal impulse
+through the collision matrix of the lever arm, then friction, then a last normal impulse
+if friction's lever turned the point back in, so that it never adds energy.
+
 Example, the book's SphereCollision defaults (10 kg at 10 m/s meets 5 kg at
 -5 m/s, e = 0.9)::
 
