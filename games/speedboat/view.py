@@ -6,6 +6,7 @@ on the water; the clock and splits, a map, the results table and the boat-test s
 from __future__ import annotations
 
 import math
+import random
 from functools import lru_cache
 
 import numpy as np
@@ -524,7 +525,7 @@ def _water_tile(size: int) -> pygame.Surface:
     """A square of water with light ripples, drawn once (it tiles: the ripples stay inside)."""
     tile = pygame.Surface((size, size))
     tile.fill(WATER)
-    rng = np.random.default_rng(9)
+    rng = random.Random(9)  # the same ripples every time
     for _ in range(26):
         x, y = rng.uniform(8, size - 30), rng.uniform(4, size - 6)
         length = rng.uniform(8, 22)
