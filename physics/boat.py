@@ -310,33 +310,53 @@ def step_speed(boat: Boat, v: float, throttle: float, dt: float) -> float:
 
 def step_surge(boat: Boat, u: float, throttle: float, rudder_deg: float, dt: float) -> float:
     """The speed along the heading (m/s, negative astern) after an RK4 step of ``dt`` s of
-    :func:`surge_acceleration`. A boat going ahead never ends the step astern, nor one
-    going astern ahead, unless it has thrust; with the throttle closed it is at rest once
+    :func:`surge_acceleration` (``throttle`` from -1, full power astern, to 1). A boat
+    going ahead never ends the step astern unless its propeller turns astern, nor one
+    going astern ahead unless it turns ahead; with the throttle closed it is at rest once
     slower than STOP_SPEED (no creep)."""
     a1 = surge_acceleration(boat, u, throttle, rudder_deg)
     a2 = surge_acceleration(boat, u + 0.5 * dt * a1, throttle, rudder_deg)
     a3 = surge_acceleration(boat, u + 0.5 * dt * a2, throttle, rudder_deg)
     a4 = surge_acceleration(boat, u + dt * a3, throttle, rudder_deg)
     new = u + dt * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0
-    if u >= 0.0:
+    if u >= 0.0 and throttle >= 0.0:
         new = max(new, 0.0)
-    elif new > 0.0 and throttle <= 0.0:
-        new = 0.0
-    if throttle <= 0.0 and abs(new) < STOP_SPEED:
+    elif u <= 0.0 and throttle <= 0.0:
+        new = min(new, 0.0)
+    if throttle == 0.0 and abs(new) < STOP_SPEED:
         return 0.0
     return new
 
 
+ASTERN_EFFICIENCY = 0.55
+"""a propeller turning astern gives this fraction of the thrust it gives ahead for the same
+power (its blades' sections work back to front; 0.5-0.6 is usual; chosen)"""
+
+
+def drive_thrust(boat: Boat, u: float, throttle: float) -> tuple[float, float]:
+    """(thrust N along the heading, engine rpm) for ``throttle`` from -1 (full power astern)
+    to 1: ahead, :func:`thrust` at the boat's speed (a bollard pull going astern); astern,
+    ``-ASTERN_EFFICIENCY`` times the thrust of the propeller turned the other way at the
+    boat's speed astern."""
+    if throttle >= 0.0:
+        return thrust(boat, u, throttle)
+    push, rpm = thrust(boat, max(-u, 0.0), min(-throttle, 1.0))
+    return -ASTERN_EFFICIENCY * push, rpm
+
+
 def surge_acceleration(boat: Boat, u: float, throttle: float = 1.0,
                        rudder_deg: float = 0.0) -> float:
-    """du/dt (m/s^2) along the heading: :func:`acceleration` less the turn's drag ahead;
-    astern (after a knock) the propeller's bollard thrust against the resistance of the
-    speed, which always opposes the motion."""
-    if u >= 0.0:
+    """du/dt (m/s^2) along the heading: ahead under thrust, :func:`acceleration` less the
+    turn's drag; otherwise :func:`drive_thrust` against the resistance and the turn's drag
+    of the speed, which always oppose the motion."""
+    if u >= 0.0 and throttle >= 0.0:
         a = acceleration(boat, u, throttle)
         return a - turn_drag(boat, u, rudder_deg) / boat.mass if rudder_deg else a
-    push, _ = thrust(boat, 0.0, throttle)
-    return (push + sum(resistance(boat, -u))) / boat.mass
+    push, _ = drive_thrust(boat, u, throttle)
+    speed = abs(u)
+    drag = sum(resistance(boat, speed)) + (turn_drag(boat, speed, rudder_deg) if rudder_deg
+                                           else 0.0)
+    return (push - math.copysign(drag, u)) / boat.mass
 
 
 def acceleration(boat: Boat, v: float, throttle: float = 1.0) -> float:

@@ -38,6 +38,9 @@ from .course import BUOY_RADIUS, FOLDER, POST_RADIUS, Course, load_course
 DT = 1.0 / 60.0
 THROTTLE_RATE = 0.8
 """of the lever's travel per second while a throttle key is held"""
+ASTERN_LEVER = 0.4
+"""the lever's travel astern, as a fraction of the engine's power (a stern drive backs off a
+dock at a fraction of its power)"""
 RUDDER_RATE = 75.0
 """deg/s the wheel turns the rudder while a key is held"""
 CENTRE_RATE = 110.0
@@ -81,8 +84,9 @@ def hull_outline(boat: pb.Boat) -> tuple[tuple[float, float], ...]:
 
 
 class Helm:
-    """The controls of one boat, moved by the drive commands: the throttle lever (0-1),
-    the rudder (deg, + to port) and the trim (deg)."""
+    """The controls of one boat, moved by the drive commands: the throttle lever (-0.4
+    astern through 0, idle, to 1 full ahead), the rudder (deg, + to port) and the trim
+    (deg)."""
 
     def __init__(self, trim_deg: float) -> None:
         self.throttle = 0.0
@@ -105,7 +109,11 @@ class Helm:
 
     def update(self, dt: float) -> None:
         up = ("throttle_up" in self.holds) - ("throttle_down" in self.holds)
-        self.throttle = min(max(self.throttle + up * THROTTLE_RATE * dt, 0.0), 1.0)
+        before = self.throttle
+        after = min(max(before + up * THROTTLE_RATE * dt, -ASTERN_LEVER), 1.0)
+        if before * after < 0.0:  # through neutral it rests a tick at exactly idle
+            after = 0.0
+        self.throttle = after
         turn = ("port" in self.holds) - ("starboard" in self.holds)
         limit = pb.MAX_RUDDER_DEG
         if turn:
@@ -201,14 +209,16 @@ class Speedboat(Game):
     dt = DT
     commands = (
         CommandSpec("throttle_up", "hold", "open the throttle (hold)", ("up", "w")),
-        CommandSpec("throttle_down", "hold", "close the throttle (hold)", ("down", "s")),
+        CommandSpec("throttle_down", "hold", "close the throttle, then astern (hold)",
+                    ("down", "s")),
         CommandSpec("port", "hold", "rudder to port: turn left (hold)", ("left", "a")),
         CommandSpec("starboard", "hold", "rudder to starboard: turn right (hold)",
                     ("right", "d")),
         CommandSpec("trim_up", "press", "trim the drive out: bow up 0.5 deg", ("e",)),
         CommandSpec("trim_down", "press", "trim in: bow down 0.5 deg", ("q",)),
-        CommandSpec("throttle", "value", "set the throttle lever (0 idle to 1 full)",
-                    key_values=(("0", 0.0), ("5", 0.5), ("9", 1.0)), low=0.0, high=1.0),
+        CommandSpec("throttle", "value", "set the throttle lever (-0.4 astern, 0 idle, 1 full)",
+                    key_values=(("0", 0.0), ("5", 0.5), ("9", 1.0)), low=-ASTERN_LEVER,
+                    high=1.0),
         CommandSpec("go", "press", "the next run, against the best's ghost (during a run:"
                     " abandon it and start again)", ("space", "return")),
         CommandSpec("test", "press", "the boat-test screen: test card and curves", ("t",)),
@@ -233,12 +243,12 @@ class Speedboat(Game):
     }
     how_to_play = (
         "Through the start gate, round every buoy on its side in order, then the finish.",
-        "Up/W opens the throttle, Down/S closes it; Left/A and Right/D turn. The hull sits",
-        "deep, climbs the hump, then planes (the HUD shows it). E/Q trim the bow up or down:",
-        "4 deg is about right; past 6 deg it porpoises. A red buoy is left to port (on your",
-        "left), a green one to starboard. Hits cost 1-2 s, a missed buoy 10 s. After the",
-        "finish, Space races the best run's ghost (during a run it starts again).",
-        "T: the boat-test card and curves.",
+        "Up/W opens the throttle, Down/S closes it (past idle: astern, to back off a dock);",
+        "Left/A and Right/D turn. The hull sits deep, climbs the hump, then planes (the HUD",
+        "shows it). E/Q trim the bow up or down: 4 deg is about right; past 6 deg it",
+        "porpoises. A red buoy is left to port (on your left), a green one to starboard.",
+        "Hits cost 1-2 s, a missed buoy 10 s. After the finish, Space races the best run's",
+        "ghost (during a run it starts again). T: the boat-test card and curves.",
     )
     demo = ((0, "throttle_up", True), (150, "port", True), (170, "port", False))
     demo_ticks = 240

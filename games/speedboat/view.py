@@ -19,7 +19,7 @@ from games.engine.game import View
 from physics import boat as pb
 
 from .course import BUOY_RADIUS, POST_RADIUS, Course
-from .model import Runner, Speedboat
+from .model import ASTERN_LEVER, Runner, Speedboat
 
 WATER, WATER_DARK = (28, 96, 150), (22, 80, 128)
 FOAM = (225, 240, 248)
@@ -278,7 +278,7 @@ class SpeedboatView(View):
                          "full": "full plane"}[state],
                (dash.left + w.px(20), dash.top + w.px(104)), 18, PLANE_COLORS[state],
                bold=True)
-        _, rpm = pb.thrust(boat, max(m.surge, 0.0), helm.throttle)
+        _, rpm = pb.drive_thrust(boat, m.surge, helm.throttle)
         radius = w.px(72)
         w.gauge(surface, (dash.left + w.px(330), dash.centery), radius, rpm, 6000.0,
                 "x1000", "rpm", boat.wot_rpm, step=1000.0)
@@ -287,13 +287,21 @@ class SpeedboatView(View):
                             dash.height - w.px(40))
         self._lever = lever
         pygame.draw.rect(surface, (50, 54, 64), lever, border_radius=4)
-        fill = lever.copy()
-        fill.height = round(lever.height * helm.throttle)
-        fill.bottom = lever.bottom
-        pygame.draw.rect(surface, (90, 200, 120), fill, border_radius=4)
+        neutral = self._lever_y(0.0)
+        at = self._lever_y(helm.throttle)
+        if at < neutral:
+            pygame.draw.rect(surface, (90, 200, 120), (lever.left, at, lever.width,
+                                                       neutral - at), border_radius=4)
+        elif at > neutral:
+            pygame.draw.rect(surface, (235, 140, 60), (lever.left, neutral, lever.width,
+                                                       at - neutral), border_radius=4)
+        pygame.draw.line(surface, w.WHITE, (lever.left - 4, neutral), (lever.right + 4,
+                                                                       neutral), 2)
         pygame.draw.rect(surface, (150, 150, 160), lever, 1, border_radius=4)
-        w.text(surface, f"throttle {helm.throttle * 100:.0f} %",
-               (lever.centerx, lever.bottom + 2), 12, anchor="midtop")
+        setting = "idle" if helm.throttle == 0.0 else f"{helm.throttle * 100:.0f} %" if \
+            helm.throttle > 0.0 else f"astern {-helm.throttle * 100:.0f} %"
+        w.text(surface, f"throttle {setting}", (lever.centerx, lever.bottom + 2), 12,
+               anchor="midtop")
         # rudder
         rud = pygame.Rect(lever.right + w.px(30), dash.top + w.px(20), w.px(150), w.px(16))
         pygame.draw.rect(surface, (50, 54, 64), rud, border_radius=4)
@@ -475,7 +483,15 @@ class SpeedboatView(View):
         if lever.height <= 0 or not lever.inflate(20, 10).collidepoint(event.pos):
             return []
         fraction = (lever.bottom - event.pos[1]) / lever.height
-        return [("throttle", round(min(max(fraction, 0.0), 1.0), 3))]
+        value = min(max(fraction * (1.0 + ASTERN_LEVER) - ASTERN_LEVER, -ASTERN_LEVER), 1.0)
+        return [("throttle", 0.0 if abs(value) < 0.03 else round(value, 3))]
+
+    def _lever_y(self, value: float) -> int:
+        """px down the screen of the lever at ``value`` (-ASTERN_LEVER at the bottom, 1 at
+        the top)."""
+        lever = self._lever
+        return round(lever.bottom - (value + ASTERN_LEVER) / (1.0 + ASTERN_LEVER) *
+                     lever.height)
 
 
 def _spans(pts: list[tuple[float, float]], view: pygame.Rect) -> bool:

@@ -83,7 +83,8 @@ def drive(session: Session, *, ram_first: bool = False, corner_speed: float = 14
         fast = m.speed() > max(math.sqrt(0.8 * pb.LATERAL_LIMIT * need), 6.0) or \
             (m.speed() > corner_speed and abs(error) > 0.5)
         want = {"port": error > 0.04, "starboard": error < -0.04,
-                "throttle_up": not fast, "throttle_down": fast}
+                "throttle_up": not fast,
+                "throttle_down": fast and game.player.helm.throttle > 0.15}  # never astern
         commands: list[Command] = drive_commands(game.holds, want)
         session.tick(commands)
 

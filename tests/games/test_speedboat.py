@@ -250,9 +250,10 @@ def test_the_view_draws_every_screen_and_the_lever_takes_the_mouse() -> None:
     event = pygame.event.Event(pygame.MOUSEBUTTONDOWN, button=1,
                                pos=(lever.centerx, lever.top + lever.height // 4))
     (command,) = view.mouse_commands(event, surface)
-    assert command[0] == "throttle" and command[1] == pytest.approx(0.75, abs=0.02)
+    want = 0.75 * 1.4 - 0.4  # a quarter of the way down from full, astern at the bottom
+    assert command[0] == "throttle" and command[1] == pytest.approx(want, abs=0.02)
     session.tick([command])
-    assert game.player.helm.throttle == pytest.approx(0.75 + game.dt * 0.8, abs=0.03)
+    assert game.player.helm.throttle == pytest.approx(want + game.dt * 0.8, abs=0.03)
     for commands in ([("test", None)], [], [("test", None)]):
         session.tick(commands)
         draw_frame(view, surface)
@@ -279,3 +280,34 @@ def test_space_during_a_run_starts_it_again_and_keeps_the_results() -> None:
     assert game.player.motion.values()[:2] == pytest.approx(list(game.course.boat_at),
                                                             abs=1e-3)  # one tick from rest
     assert game.message.startswith("Run abandoned")
+
+
+def test_astern_backs_a_boat_off_the_shore_it_rammed() -> None:
+    game = Speedboat.new()
+    m = game.player.motion
+    m.x, m.y, m.heading = game.course.size[0] - 30.0, 120.0, 0.0  # heading for the east shore
+    game.step([("throttle", 1.0)], game.dt)
+    for _ in range(60 * 8):  # into the shore, and held there
+        game.step([], game.dt)
+    pinned = (m.x, m.heading)
+    assert "shore" in [k for k in game.knocks] or game.phase == "ready"
+    assert m.x > game.course.size[0] - 6.0 and abs(m.surge) < 0.5
+    game.step([("throttle", -0.4), ("port", True)], game.dt)
+    for _ in range(60 * 6):
+        game.step([], game.dt)
+    assert m.surge < -1.0 and m.x < pinned[0] - 8.0  # backing off astern
+    assert abs(m.heading - pinned[1]) > 0.2  # and turning: free again
+
+
+def test_astern_power_and_the_stop_rule() -> None:
+    hull = pb.RUNABOUT
+    u = 0.0
+    for _ in range(60 * 40):
+        u = pb.step_surge(hull, u, -0.4, 0.0, 1 / 60)
+    assert -pb.top_speed(hull, 0.4) < u < -1.0  # astern, slower than ahead at that power
+    assert pb.drive_thrust(hull, 0.0, -0.4)[0] == pytest.approx(
+        -pb.ASTERN_EFFICIENCY * pb.thrust(hull, 0.0, 0.4)[0])
+    for _ in range(60 * 60):
+        u = pb.step_surge(hull, u, 0.0, 0.0, 1 / 60)
+        assert u <= 0.0  # never creeps ahead
+    assert u == 0.0
