@@ -212,7 +212,7 @@ Pose = tuple[float, float, float]
 
 @dataclass(frozen=True)
 class PolyHit:
-    """The first contact of a polygon's sweep (:meth:`Surfaces.sweep_polygon`): the fraction
+    """The first contact of a polygon's sweep (:meth:`Hulls.sweep`): the fraction
     of the move, the pose then, the contact point (world), the normal out of the surface
     toward the polygon, how deep the polygon is in (m, tiny after the sweep's bisection),
     and the shape."""
