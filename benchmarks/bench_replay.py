@@ -2,7 +2,9 @@
 
 Per game it prints: the CPU time of one tick (mean, p99 and worst over every
 tick of its replays, each replay run three times), the wall time of drawing
-one 1280x720 frame (view, banner and hint; mean, p99 and worst), and how many
+one 1280x720 frame (view, banner and hint; mean, p99 and worst, after the off-screen
+warm-up frame the window also draws before play, whose time is the "warm-up" column), and
+how many
 times faster than real time the replays run headless and with every tick
 drawn (``--render``; best of three runs). The budget (DESIGN.md): worst tick
 under 2 ms of CPU, a frame drawn in under 2 ms, ``--render`` at 60x real time
@@ -26,7 +28,7 @@ os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 import pygame
 
 from games.engine import replay as rp
-from games.engine.frame import draw_frame
+from games.engine.frame import draw_frame, warm_up
 from games.engine.headless import init_headless
 from games.engine.loop import Session
 from games.registry import GAMES, lookup
@@ -50,21 +52,25 @@ def tick_times(replay: rp.Replay) -> list[float]:
     return out
 
 
-def draw_times(replay: rp.Replay, size: tuple[int, int]) -> list[float]:
-    """Wall seconds of drawing each frame of one run of ``replay`` at ``size``."""
+def draw_times(replay: rp.Replay, size: tuple[int, int]) -> tuple[float, list[float]]:
+    """Wall seconds of the warm-up frame (engine/frame.py's ``warm_up``, as the window
+    draws it before play) and of drawing each frame of one run of ``replay`` at ``size``."""
     game_cls, view_cls = GAMES[replay.game]
     game = game_cls(replay.settings)
     session = Session(game, replay.seed)
     view = view_cls(game)
     surface = pygame.Surface(size)
     by_tick = rp.commands_by_tick(replay)
+    t0 = time.perf_counter()
+    warm_up(view, surface)
+    warm = time.perf_counter() - t0
     out = []
     for tick in range(replay.ticks):
         session.tick(by_tick.get(tick, []))
         t0 = time.perf_counter()
         draw_frame(view, surface, 0.5)
         out.append(time.perf_counter() - t0)
-    return out
+    return warm, out
 
 
 def times_real_time(replays: list[rp.Replay], render: bool, size: tuple[int, int]) -> float:
@@ -97,8 +103,8 @@ def main() -> None:
         replay = rp.load(path, lookup)
         by_game[replay.game].append(replay)
     print(f"{'game':<15}{'ticks':>7}  {'tick CPU ms: mean':>17} {'p99':>6} {'worst':>6}"
-          f"  {'draw ms: mean':>13} {'p99':>6} {'worst':>6}  {'x real time':>11}"
-          f" {'--render':>9}")
+          f"  {'draw ms: mean':>13} {'p99':>6} {'worst':>6} {'warm-up':>7}"
+          f"  {'x real time':>11} {'--render':>9}")
     for name in GAMES:
         if args.game and name != args.game:
             continue
@@ -107,14 +113,17 @@ def main() -> None:
             print(f"{name:<15}  no golden replay to time")
             continue
         ticks = [t for r in replays for _ in range(RUNS) for t in tick_times(r)]
-        draws = [t for r in replays for t in draw_times(r, size)]  # type: ignore[arg-type]
+        timed = [draw_times(r, size) for r in replays]  # type: ignore[arg-type]
+        warm = max(w for w, _ in timed)
+        draws = [t for _, frames in timed for t in frames]
         headless = times_real_time(replays, False, size)  # type: ignore[arg-type]
         rendered = times_real_time(replays, True, size)  # type: ignore[arg-type]
         ms = 1000.0
         print(f"{name:<15}{len(ticks) // RUNS:>7}  {statistics.fmean(ticks) * ms:>17.3f}"
               f" {p99(ticks) * ms:>6.3f} {max(ticks) * ms:>6.2f}"
               f"  {statistics.fmean(draws) * ms:>13.3f} {p99(draws) * ms:>6.3f}"
-              f" {max(draws) * ms:>6.2f}  {headless:>10,.0f}x {rendered:>8,.0f}x")
+              f" {max(draws) * ms:>6.2f} {warm * ms:>7.2f}"
+              f"  {headless:>10,.0f}x {rendered:>8,.0f}x")
 
 
 if __name__ == "__main__":

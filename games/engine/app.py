@@ -20,7 +20,7 @@ from . import widgets as w
 from .assets import Sounds, image
 from .commands import RESTART, Command, CommandSpec
 from .files import save_image, write_text
-from .frame import draw_frame
+from .frame import draw_frame, warm_up
 from .game import Game, View
 from .loop import FixedLoop, Session
 
@@ -154,6 +154,7 @@ def play(classes: GameClasses, seed: int = 0, settings: Mapping[str, object] | N
     screen = (_display() if from_launcher and pygame.display.get_surface()
               else open_window(size, f"{game_cls.title} - physics games"))
     pygame.display.set_caption(f"{game_cls.title} - physics games")
+    warm_up(view, screen)
     bindings = Bindings(game_cls.commands)
     loop = FixedLoop(game_cls.dt)
     sounds = Sounds(game_cls.sounds)

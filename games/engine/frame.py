@@ -35,3 +35,13 @@ def draw_frame(view: View, surface: pygame.Surface, alpha: float = 1.0) -> None:
     drawn.append(surface.fill(w.PANEL, where.inflate(8, 2)))  # readable on any scene
     surface.blit(image, where)
     view.overlaid([r for r in drawn if r is not None])
+
+
+def warm_up(view: View, like: pygame.Surface) -> None:
+    """Draw one frame off-screen, on a surface of ``like``'s size and format, before the
+    first one is shown: the view's caches (fonts, rendered text, dial faces, tiles, layers)
+    are built then, at the start of play, so the first frame on screen is not a hitch. The
+    view is told to draw its next frame whole (:meth:`View.invalidate`)."""
+    scratch = pygame.Surface(like.get_size(), 0, like)
+    draw_frame(view, scratch, 1.0)
+    view.invalidate()

@@ -196,3 +196,29 @@ def test_launcher_draws_twenty_games_at_800x600() -> None:
     scroll = launcher.draw(surface, games, thumbs, 19)
     assert scroll > 0
     assert float(np.asarray(pygame.surfarray.array3d(surface), dtype=float).std()) > 10.0
+
+
+@pytest.mark.parametrize("name", sorted(GAMES))
+def test_the_warm_up_frame_changes_nothing_on_screen(name: str) -> None:
+    import pygame
+
+    from games.engine.frame import draw_frame, warm_up
+
+    pygame.init()
+    game_cls, view_cls = GAMES[name]
+    pictures = []
+    for warm in (False, True):
+        game = game_cls()
+        session = Session(game, 3)
+        for tick in range(game_cls.demo_ticks):
+            session.tick([(c, v) for t, c, v in game_cls.demo if t == tick])
+        view = view_cls(game)
+        screen = pygame.Surface((960, 540))
+        if warm:
+            warm_up(view, screen)
+        draw_frame(view, screen)
+        for _ in range(3):  # and the frames after it
+            session.tick([])
+            draw_frame(view, screen)
+        pictures.append(pygame.image.tobytes(screen, "RGB"))
+    assert pictures[0] == pictures[1]
