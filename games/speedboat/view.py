@@ -19,7 +19,7 @@ from games.engine.game import View
 from physics import boat as pb
 
 from .course import BUOY_RADIUS, POST_RADIUS, Course
-from .model import ASTERN_LEVER, Runner, Speedboat
+from .model import ASTERN_LEVER, WAKE_EVERY, Runner, Speedboat
 
 WATER, WATER_DARK = (28, 96, 150), (22, 80, 128)
 FOAM = (225, 240, 248)
@@ -184,7 +184,7 @@ class SpeedboatView(View):
         if len(wake) < 3:
             return
         a = np.array(wake)
-        age = np.arange(len(a))[::-1] * (self.game.dt * 2)
+        age = np.arange(len(a))[::-1] * (self.game.dt * WAKE_EVERY)  # s since each point
         spread = 0.5 * self.game.hull.beam + age * np.minimum(a[:, 2], 25.0) * 0.18
         nx, ny = -np.sin(a[:, 3]), np.cos(a[:, 3])
         for side in (-1.0, 1.0):
@@ -211,7 +211,7 @@ class SpeedboatView(View):
         boat = runner.boat
         speed = m.speed()
         trim = pb.running_trim(boat, m.surge)
-        length, half = outline[2][0] - outline[0][0], outline[0][1]
+        length, half = outline[2][0] - outline[0][0], outline[0][1]  # half < 0: starboard
         # the shadow and the spray: the bow climbs out with the trim
         lift = 0.12 * trim
         pygame.draw.polygon(surface, WATER_DARK,
