@@ -52,6 +52,7 @@ Copy: this file with ode.py (numpy is its only other need).
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
@@ -336,12 +337,15 @@ class Run:
         return None
 
     def time_at_distance(self, x: float) -> float | None:
-        prev = Sample(0.0, 0.0, 0.0, 1, 0.0)
-        for s in self.samples:
-            if s.x_m >= x:
-                return s.t if self.book else _hermite_time(prev, s, x)
-            prev = s
-        return None
+        """When the car first got to ``x`` m (None if it never did). A car never backs up,
+        so the ticks' distances never decrease, and the first tick at or past ``x`` is
+        found by bisection (a timeslip asks for eight of them)."""
+        i = bisect.bisect_left(self.samples, x, key=_distance)
+        if i == len(self.samples):
+            return None
+        s = self.samples[i]
+        prev = self.samples[i - 1] if i > 0 else Sample(0.0, 0.0, 0.0, 1, 0.0)
+        return s.t if self.book else _hermite_time(prev, s, x)
 
     def trap_kmh(self, x: float) -> float | None:
         """Mean speed (km/h) over the last 66 ft before ``x``."""
@@ -375,6 +379,10 @@ class Run:
                                     "t_330ft_s", "t_eighth_mile_s", "eighth_mile_trap_kmh",
                                     "t_1000ft_s", "quarter_mile_s", "quarter_mile_trap_kmh",
                                     "top_speed_kmh", "blown", "shifts")}
+
+
+def _distance(s: Sample) -> float:
+    return s.x_m
 
 
 def _hermite_time(a: Sample, b: Sample, x: float) -> float:

@@ -4,6 +4,7 @@ brakes and its measured-figure windows."""
 
 from __future__ import annotations
 
+import itertools
 import json
 import subprocess
 import sys
@@ -258,3 +259,20 @@ def test_cli_improved_run_and_a_stop() -> None:
 def test_cli_bad_input_is_one_line_naming_the_option(args: list[str], option: str) -> None:
     done = run_cli(*args)
     assert done.returncode == 2 and done.stderr.count("\n") == 1 and option in done.stderr
+
+
+def test_distances_never_decrease_so_a_milestone_is_found_by_bisection() -> None:
+    for run in (c.book_run(duration=30.0), c.real_run(duration=30.0),
+                c.real_run(launch_rpm=5000.0, duration=30.0)):
+        xs = [s.x_m for s in run.samples]
+        assert all(b >= a for a, b in itertools.pairwise(xs))
+
+        def scanned(x: float, run: c.Run = run) -> float | None:  # the first tick past x
+            prev = c.Sample(0.0, 0.0, 0.0, 1, 0.0)
+            for s in run.samples:
+                if s.x_m >= x:
+                    return s.t if run.book else c._hermite_time(prev, s, x)
+                prev = s
+            return None
+        for x in (0.0, 1e-9, 18.288, 100.0, 201.168, 402.336, xs[-1], xs[-1] + 1.0):
+            assert run.time_at_distance(x) == scanned(x)
