@@ -399,12 +399,13 @@ class Speedboat(Game):
                 self.events.append("split")
             elif buoy.wrong_side(p, q):
                 self._miss("on the wrong side")
-            elif self.next_buoy + 1 < len(buoys) and \
-                    buoys[self.next_buoy + 1].rounded(p, q) is not None:
-                self._miss("not rounded")
-                self.splits.append(self.clock)
-                self.next_buoy += 1
-                self.events.append("split")
+            elif self.next_buoy + 1 < len(buoys):
+                after = buoys[self.next_buoy + 1].rounded(p, q)
+                if after is not None:  # rounded the next one first: this one is missed
+                    self._miss("not rounded")
+                    self.splits.append(self.clock - (1.0 - after) * dt)
+                    self.next_buoy += 1
+                    self.events.append("split")
         frac = course.finish.crossed(p, q)
         if frac is not None and (self.next_buoy > 0 or not course.circuit or
                                  len(buoys) == 0):

@@ -311,3 +311,15 @@ def test_astern_power_and_the_stop_rule() -> None:
         u = pb.step_surge(hull, u, 0.0, 0.0, 1 / 60)
         assert u <= 0.0  # never creeps ahead
     assert u == 0.0
+
+
+def test_a_buoy_skipped_for_the_next_one_is_missed_and_the_next_one_counts() -> None:
+    game = Speedboat.new()
+    _straight(game, 120.0, 60 * 7)  # through the start gate
+    assert game.phase == "racing" and game.player.motion.x < 150.0
+    game.player.motion.y = 165.0  # then far north: past buoy 1's wrong-side line, and
+    for _ in range(60 * 8):  # north of buoy 2 (left to starboard): rounded
+        game.step([], game.dt)
+    assert game.splits[0] is None and game.splits[1] is not None and game.missed == 1
+    assert game.next_buoy >= 2 and game.penalty == MISSED_S * game.missed
+    assert 0.0 < game.splits[1] < game.clock
