@@ -256,13 +256,18 @@ def _parse(data: object, name: str) -> Course:
         buoys.append(Buoy(at, side, _unit(before, after)))
     course = Course(title, about, size, start, finish, boat_at, boat_heading, tuple(buoys),
                     tuple(shore), tuple(docks), par)
-    for where, p in (("boat.at", boat_at), ("start.a", start.a), ("start.b", start.b),
-                     *((f"buoys[{i}].at", b.at) for i, b in enumerate(buoys))):
+    marks_at = (("boat.at", boat_at), ("start.a", start.a), ("start.b", start.b),
+                ("finish.a", finish.a), ("finish.b", finish.b),
+                *((f"buoys[{i}].at", b.at) for i, b in enumerate(buoys)))
+    for where, p in marks_at:
         if course.on_land(p):
             raise ValueError(f"{where} is on land")
     for i, dock in enumerate(docks):
         if math.dist(dock.at, boat_at) < 0.5 * math.hypot(*dock.size) + 4.0:
             raise ValueError(f"docks[{i}] is on the boat's starting place")
+        for where, p in marks_at[1:]:
+            if inside(p, dock.corners):
+                raise ValueError(f"{where} is on docks[{i}]")
     if not _ahead(boat_at, boat_heading, start):
         raise ValueError("boat must start behind the start gate, facing it")
     return course

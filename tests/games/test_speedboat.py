@@ -79,6 +79,9 @@ def test_the_shipped_courses_load_and_each_is_driven_round() -> None:
     ({"boat": {"at": [100, 120], "heading": 0}}, "boat must start behind the start gate"),
     ({"buoys": [{"at": [75, 120], "pass": "port"}]}, "less than 10 m"),
     ({"colour": "red"}, "unknown key 'colour'"),
+    ({"finish": {"a": [600, 230], "b": [660, 148], "heading": 0}}, "finish.a is on land"),
+    ({"docks": [{"at": [160, 120], "size": [20, 4], "angle": 30}]}, "buoys[0].at is on"
+                                                                     " docks[0]"),
 ])
 def test_a_bad_course_is_one_line_naming_the_file_and_the_field(change: dict[str, Any],
                                                                 message: str) -> None:
