@@ -50,6 +50,7 @@ TRIM_RANGE = (1.0, 8.0)
 """deg of trim the drive's rams give"""
 PENALTY_S = {"buoy": 2.0, "post": 2.0, "dock": 1.0, "shore": 1.0}
 """s added for knocking into each kind of thing"""
+HIT_NAMES = {"buoy": "a buoy", "post": "a gate post", "dock": "a dock", "shore": "the shore"}
 MISSED_S = 10.0
 """s added for a buoy not rounded on its side"""
 HIT_GAP_S = 1.0
@@ -375,7 +376,7 @@ class Speedboat(Game):
         self.penalty += cost
         self.hits += 1
         self.knocks.append(hit.kind)
-        self.say(f"Hit a {hit.kind}: +{cost:g} s")
+        self.say(f"Hit {HIT_NAMES.get(hit.kind, hit.kind)}: +{cost:g} s")
 
     def _rules(self, p: tuple[float, float], q: tuple[float, float], dt: float) -> None:
         course = self.course
