@@ -58,6 +58,21 @@ class Retained:
         self._valid = True
         return full
 
+    def patch(self, key: Hashable, rects: Iterable[pygame.Rect],
+              paint: Callable[[pygame.Surface], None]) -> bool:
+        """Repaint part of the still layer in place: ``paint(layer)`` with the layer clipped
+        to each of ``rects`` (it must paint everything there, as the whole paint would), and
+        restore those rectangles on the next frame. False, with nothing done, if there is no
+        layer for ``key`` yet (the next :meth:`begin` paints it whole)."""
+        if self._layer is None or self._key != key:
+            return False
+        for rect in rects:
+            self._layer.set_clip(rect)
+            paint(self._layer)
+            self._dirty.append(pygame.Rect(rect))
+        self._layer.set_clip(None)
+        return True
+
     def drew(self, rects: Iterable[pygame.Rect | None]) -> None:
         """Rectangles drawn this frame (by the view or over it): restored on the next."""
         self._dirty.extend(r.inflate(2, 2) for r in rects if r is not None and r.width and r.height)

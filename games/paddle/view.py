@@ -21,6 +21,7 @@ from .model import (
     HEIGHT,
     PADDLE_MAX_SPEED,
     WIDTH,
+    Brick,
     PaddleGame,
 )
 
@@ -57,6 +58,8 @@ class PaddleView(View):
         self.camera: Camera | None = None
         self._bricks: tuple[object, pygame.Surface, tuple[int, int]] | None = None
         self._retained = Retained()
+        self._hp: tuple[int, ...] | None = None
+        """the bricks' hit points the still layer shows"""
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
@@ -66,9 +69,17 @@ class PaddleView(View):
         cam = Camera.fit(arena, 0.0, -0.3, WIDTH, HEIGHT, margin=0.02)
         self.camera = cam
         px_per_m = cam.scale
-        # the still part (background, walls, bricks) is painted once per change of bricks;
-        # then only what moves is drawn again, over what it covered last frame
-        still = (cam.scale, cam.center, tuple(b.hp for b in g.bricks), g.level_index)
+        # the still part (background, walls, bricks) is painted once per level and size; a
+        # brick that is hit is repainted in it where it stands; then only what moves is
+        # drawn again, over what it covered last frame
+        still = (cam.scale, cam.center, g.level_index, surface.get_size())
+        hp = tuple(b.hp for b in g.bricks)
+        if self._hp is not None and len(self._hp) == len(hp) and hp != self._hp:
+            changed = [self._brick_rect(cam, b) for b, before in zip(g.bricks, self._hp,
+                                                                      strict=True)
+                       if b.hp != before]
+            self._retained.patch(still, changed, lambda layer: self._repaint(layer, cam))
+        self._hp = hp
         self._retained.begin(surface, still, lambda layer: self._paint_still(layer, cam))
         drawn: list[pygame.Rect | None] = [pygame.Rect(0, 0, width, hud_h)]
         for capsule in g.capsules:
@@ -126,6 +137,31 @@ class PaddleView(View):
         pygame.draw.lines(layer, WALL, False, cam.points(walls), 4)
         bricks, at = self._brick_layer(cam)
         layer.blit(bricks, at)
+
+    def _repaint(self, layer: pygame.Surface, cam: Camera) -> None:
+        """:meth:`_paint_still` within the layer's clip, the bricks blitted straight in (the
+        same pixels as through the brick layer, without rebuilding it)."""
+        layer.fill(BACKGROUND)
+        walls = [(x, max(y, -0.3)) for x, y in self.game.walls]
+        pygame.draw.lines(layer, WALL, False, cam.points(walls), 4)
+        size = (round(BRICK_W * cam.scale), round(BRICK_H * cam.scale))
+        clip = layer.get_clip()
+        standing = [(b, self._brick_rect(cam, b)) for b in self.game.bricks if b.hp > 0]
+        # the brick layer's own background covers the walls inside its bounds (a pixel at
+        # the corner when no brick stands)
+        bounds = standing[0][1].unionall([r for _, r in standing]) if standing else \
+            pygame.Rect(0, 0, 1, 1)
+        layer.fill(BACKGROUND, bounds)
+        for b, rect in standing:
+            if rect.colliderect(clip):
+                layer.blit(_brick_image(b.hp, b.power, size), rect.topleft)
+
+    @staticmethod
+    def _brick_rect(cam: Camera, brick: Brick) -> pygame.Rect:
+        """Where a brick is drawn (as :meth:`_brick_layer` places it)."""
+        x, y = cam.to_screen(brick.x - BRICK_W / 2, brick.y + BRICK_H / 2)
+        return pygame.Rect(round(x), round(y), round(BRICK_W * cam.scale),
+                           round(BRICK_H * cam.scale))
 
     def _brick_layer(self, cam: Camera) -> tuple[pygame.Surface, tuple[int, int]]:
         """All the standing bricks in one picture, redrawn only when one of them changes."""
