@@ -46,6 +46,7 @@ class FreeThrowView(View):
     def __init__(self, game: FreeThrow) -> None:
         super().__init__(game)
         self.camera: Camera | None = None
+        self._court: tuple[tuple[object, ...], pygame.Surface] | None = None
 
     # --- layout ------------------------------------------------------------------------
     def coach_width(self, surface: pygame.Surface) -> int:
@@ -67,12 +68,25 @@ class FreeThrowView(View):
         cam.center = (right - width / scale / 2, floor_px / scale / 2)
         return cam
 
+    def _background(self, size: tuple[int, int], court_width: int, spot: int, scale: float,
+                    center: tuple[float, float]) -> pygame.Surface:
+        """The still court for this spot and layout, painted when they change into the one
+        surface kept for it (a new 1280x720 surface costs 1.8 ms to allocate, more than the
+        painting)."""
+        key = (size, court_width, spot, scale, center)
+        if self._court is None or self._court[0] != key:
+            surface = self._court[1] if self._court is not None and \
+                self._court[1].get_size() == size else pygame.Surface(size)
+            _paint_background(surface, court_width, spot, scale, center)
+            self._court = (key, surface)
+        return self._court[1]
+
     # --- drawing ------------------------------------------------------------------------
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
         cam = self.camera = self._camera(surface)
-        surface.blit(_background(surface.get_size(), cam.rect.width, g.spot_index, cam.scale,
-                                 cam.center), (0, 0))
+        surface.blit(self._background(surface.get_size(), cam.rect.width, g.spot_index,
+                                      cam.scale, cam.center), (0, 0))
         for trail in g.flight.ghosts:
             pts = cam.project(trail[:, 0], trail[:, 2])
             if len(pts) > 1:
@@ -386,12 +400,11 @@ class FreeThrowView(View):
         return []
 
 
-@lru_cache(maxsize=8)
-def _background(size: tuple[int, int], court_width: int, spot: int, scale: float,
-                center: tuple[float, float]) -> pygame.Surface:
-    """The gym, the floor with its lines, the stanchion and the board (drawn once), the court
-    in the left ``court_width`` pixels."""
-    surface = pygame.Surface(size)
+def _paint_background(surface: pygame.Surface, court_width: int, spot: int, scale: float,
+                      center: tuple[float, float]) -> None:
+    """The gym, the floor with its lines, the stanchion and the board, the court in the left
+    ``court_width`` pixels: every pixel of ``surface`` painted."""
+    size = surface.get_size()
     cam = Camera(pygame.Rect(0, 0, court_width, round(size[1] * 0.86)), scale, center)
     floor_px = round(size[1] * 0.86)
     w.sky(surface, WALL_TOP, WALL_BOTTOM, floor_px)
@@ -431,7 +444,6 @@ def _background(size: tuple[int, int], court_width: int, spot: int, scale: float
     sx, sy = cam.to_screen(-0.5, 0.0)
     pygame.draw.line(surface, LINE, (sx, sy + w.px(28)), (sx + scale, sy + w.px(28)), 2)
     w.text(surface, "1 m", (sx + scale / 2, sy + w.px(30)), 12, LINE, anchor="midtop")
-    return surface
 
 
 @lru_cache(maxsize=16)
