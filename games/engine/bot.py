@@ -20,7 +20,8 @@ from __future__ import annotations
 import copy
 import math
 import random
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from collections.abc import Set as AbstractSet
 from typing import Generic, TypeVar
 
 from .commands import Command, CommandSpec
@@ -107,3 +108,9 @@ def random_plans(specs: Iterable[CommandSpec], rng: random.Random, length: int,
     for _ in range(count):
         yield [[random_command(rng, rng.choice(pool))] if rng.random() < rate else []
                for _ in range(length)]
+
+
+def hold_commands(holds: AbstractSet[str], want: Mapping[str, bool]) -> list[Command]:
+    """The hold commands that take the keys down now (``holds``, a game's) to ``want``: a
+    scripted driver says what it wants held and sends only the changes."""
+    return [(name, on) for name, on in want.items() if (name in holds) != on]

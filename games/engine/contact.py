@@ -314,6 +314,8 @@ class Hulls:
         if not max_step > 0.0:
             raise ValueError(f"max_step must be > 0 m, got {max_step!r}")
         _, reach = self._shape(outline)
+        if start == end:  # nothing moves into anything
+            return None
         travel = math.hypot(end[0] - start[0], end[1] - start[1]) + abs(end[2] - start[2]) \
             * reach
         steps = max(1, math.ceil(travel / max_step))

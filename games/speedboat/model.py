@@ -27,7 +27,7 @@ from functools import partial
 from typing import ClassVar
 
 from games.engine.assets import data_names
-from games.engine.commands import Command, CommandSpec, CommandValue
+from games.engine.commands import CommandSpec, CommandValue
 from games.engine.contact import SKIN, Hulls, PolyHit, Pose, Surfaces
 from games.engine.game import Game, Score, SettingSpec, Tone
 from physics import boat as pb
@@ -184,9 +184,8 @@ class RunResult:
     run: int
     time_s: float
     penalty_s: float
-    hits: int
-    missed: int
     splits_s: list[float | None]
+    """s at each buoy; None where it was missed"""
     top_speed_kmh: float
     knocks: list[str]
     """what each hit was ("buoy", "dock"...)"""
@@ -194,6 +193,14 @@ class RunResult:
     @property
     def total_s(self) -> float:
         return self.time_s + self.penalty_s
+
+    @property
+    def hits(self) -> int:
+        return len(self.knocks)
+
+    @property
+    def missed(self) -> int:
+        return self.splits_s.count(None)
 
     def as_dict(self) -> dict[str, object]:
         return {"run": self.run, "time_s": self.time_s, "penalty_s": self.penalty_s,
@@ -289,9 +296,8 @@ class Speedboat(Game):
         self.next_buoy = 0
         self.splits: list[float | None] = []
         self.penalty = 0.0
-        self.hits = 0
         self.knocks: list[str] = []
-        self.missed = 0
+        """what each hit was, this run"""
         self.top_speed = 0.0
         self.finish_time: float | None = None
         self._last_hit: dict[int, float] = {}
@@ -350,7 +356,7 @@ class Speedboat(Game):
         g, log = self.ghost, self.best_log
         if g is None or log is None:
             return
-        if self.run_ticks > self.best_ticks + round(GHOST_AFTER_S / dt):
+        if not self._ghost_on_water():
             return
         while self._ghost_next < len(log) and log[self._ghost_next][0] == self.run_ticks:
             _, name, value = log[self._ghost_next]
@@ -358,9 +364,23 @@ class Speedboat(Game):
             self._ghost_next += 1
         g.step(dt, self.hulls)
 
-    def ghost_visible(self) -> bool:
-        return self.ghost is not None and self.show_ghost and \
+    def _ghost_on_water(self) -> bool:
+        """The best run is still being replayed (it stays GHOST_AFTER_S past its finish)."""
+        return self.ghost is not None and \
             self.run_ticks <= self.best_ticks + round(GHOST_AFTER_S / self.dt)
+
+    def ghost_visible(self) -> bool:
+        return self.show_ghost and self._ghost_on_water()
+
+    @property
+    def hits(self) -> int:
+        """Hits this run."""
+        return len(self.knocks)
+
+    @property
+    def missed(self) -> int:
+        """Buoys missed this run."""
+        return self.splits.count(None)
 
     def _hit(self, hit: PolyHit) -> None:
         key = id(hit.shape)
@@ -374,7 +394,6 @@ class Speedboat(Game):
             return
         cost = PENALTY_S.get(hit.kind, 1.0)
         self.penalty += cost
-        self.hits += 1
         self.knocks.append(hit.kind)
         self.say(f"Hit {HIT_NAMES.get(hit.kind, hit.kind)}: +{cost:g} s")
 
@@ -417,7 +436,6 @@ class Speedboat(Game):
     def _miss(self, why: str) -> None:
         self.splits.append(None)
         self.next_buoy += 1
-        self.missed += 1
         self.penalty += MISSED_S
         self.events.append("missed")
         self.say(f"Buoy {self.next_buoy} {why}: +{MISSED_S:g} s")
@@ -425,8 +443,8 @@ class Speedboat(Game):
     def _finish(self, time_s: float) -> None:
         self.phase = "finished"
         self.finish_time = time_s
-        result = RunResult(self.runs, time_s, self.penalty, self.hits, self.missed,
-                           list(self.splits), self.top_speed * 3.6, list(self.knocks))
+        result = RunResult(self.runs, time_s, self.penalty, list(self.splits),
+                           self.top_speed * 3.6, list(self.knocks))
         best = self.best()
         self.results.append(result)
         self.events.append("finish")
@@ -523,8 +541,3 @@ def _surfaces(course: Course) -> Surfaces:
         for a, b in zip(poly, poly[1:] + poly[:1], strict=True):
             s.segment(a, b, "shore")
     return s
-
-
-def drive_commands(holds: set[str], want: Mapping[str, bool]) -> list[Command]:
-    """The hold commands that take ``holds`` to ``want`` (for bots and tests)."""
-    return [(name, on) for name, on in want.items() if (name in holds) != on]

@@ -7,10 +7,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from games.engine.bot import hold_commands
 from games.engine.commands import Command
 from games.engine.loop import Session
 from games.speedboat.course import Course
-from games.speedboat.model import Speedboat, drive_commands
+from games.speedboat.model import Speedboat
 from physics import boat as pb
 
 from .golfbot import write
@@ -85,7 +86,7 @@ def drive(session: Session, *, ram_first: bool = False, corner_speed: float = 14
         want = {"port": error > 0.04, "starboard": error < -0.04,
                 "throttle_up": not fast,
                 "throttle_down": fast and game.player.helm.throttle > 0.15}  # never astern
-        commands: list[Command] = drive_commands(game.holds, want)
+        commands: list[Command] = hold_commands(game.holds, want)
         session.tick(commands)
 
 
