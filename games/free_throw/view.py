@@ -421,8 +421,8 @@ def _paint_background(surface: pygame.Surface, court_width: int, spot: int, scal
     if abs(distance - bb.FREE_THROW_M) > 1e-9:
         sx, sy = cam.to_screen(-distance, 0.0)
         pygame.draw.line(surface, (250, 210, 90), (sx, sy), (sx, sy + w.px(10)), 3)
-        w.text(surface, SPOTS[spot].name, (sx, sy + w.px(12)), 12, (250, 210, 90),
-               anchor="midtop")
+        w.text(surface, SPOTS[spot].name, (sx, sy + w.px(30)), 12, (250, 210, 90),
+               anchor="midtop")  # a row below the lines' labels: clear of the free-throw line's
     # the stanchion and its arm
     pole_x = hoop.board_x + 1.5
     base = cam.to_screen(pole_x, 0.0)
