@@ -44,8 +44,11 @@ Copy: this file alone (the standard library is its only need).
 
 from __future__ import annotations
 
+import bisect
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 G0 = 9.80665
 """Standard gravity, m/s^2."""
@@ -120,12 +123,49 @@ class AtmosphereModel:
     first_layer_inclusive: bool = False
     """the book picks layer 0 with h <= top (11000), the others with h < top"""
 
+    @cached_property
+    def _tops(self) -> tuple[float, ...]:
+        """Each layer's upper bound (the next one's base), m', for a bisection."""
+        return tuple(layer.base_m for layer in self.layers[1:])
+
     def layer_index(self, h: float) -> int:
-        """Index of the layer that holds geopotential altitude ``h``."""
-        for i, upper in enumerate(layer.base_m for layer in self.layers[1:]):
-            if h < upper or (i == 0 and self.first_layer_inclusive and h == upper):
-                return i
-        return len(self.layers) - 1
+        """Index of the layer that holds geopotential altitude ``h``: the first whose top is
+        above ``h`` (or equal to it, for the first layer of the book's variant)."""
+        tops = self._tops
+        if self.first_layer_inclusive and h == tops[0]:
+            return 0
+        return bisect.bisect_right(tops, h)
+
+    def pressure_density(self, z_m: float) -> tuple[float, float]:
+        """Pressure (Pa) and density (kg/m^3) at ``z_m`` (geometric, m): the two numbers a
+        rocket's right-hand side reads, by the same arithmetic as :meth:`at` (so the same
+        bits) without building the full record. Raises ValueError where :meth:`at` does."""
+        return self._lean(z_m)
+
+    @cached_property
+    def _lean(self) -> Callable[[float], tuple[float, float]]:
+        """:meth:`pressure_density` as a closure over the layers' numbers (a right-hand side
+        calls it four times a step: each attribute and call it saves counts)."""
+        lo, hi, r, tops = self.min_altitude_m, self.max_altitude_m, self.gas_constant, self._tops
+        first_top = tops[0] if self.first_layer_inclusive else math.nan  # nan: never equal
+        rows = tuple((layer.base_m, layer.lapse_Kpm, layer.base_temperature_K,
+                      layer.base_pressure_Pa) for layer in self.layers)
+        at, find, exp = self.at, bisect.bisect_right, math.exp
+
+        def lean(z_m: float) -> tuple[float, float]:
+            if not (lo <= z_m <= hi):
+                at(z_m)  # raises, with the message
+            h = z_m * EARTH_RADIUS / (z_m + EARTH_RADIUS)
+            base, lapse, t0, p0 = rows[0 if h == first_top else find(tops, h)]
+            if lapse == 0.0:  # _layer_state's arithmetic, operation for operation
+                t = t0
+                p = p0 * exp(-G0 * (h - base) / (r * t))
+            else:
+                t = t0 + lapse * (h - base)
+                p = p0 * (t0 / t) ** (G0 / (lapse * r))
+            return p, p / (r * t)
+
+        return lean
 
     def at(self, z_m: float) -> AirState:
         """Temperature, pressure, density, speed of sound and viscosity at ``z_m`` (geometric, m).

@@ -59,7 +59,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 
-from .atmosphere import USSA76, atmosphere, geometric
+from .atmosphere import BOOK, USSA76, atmosphere, geometric
 from .roots import sign_change
 
 G0 = 9.80665
@@ -135,9 +135,11 @@ def book_liftoff_mass(eng: Engine, engines: int = 1, payload: float = 0.0) -> fl
     return engines * (eng.mass + eng.mdot * eng.burn_time) + payload + book_structure(engines)
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class Sample:
-    """The rocket after a tick (or at an event)."""
+    """The rocket after a tick (or at an event). Not frozen: a frozen dataclass of ten fields
+    takes 2 us to build (each field set through object.__setattr__) and this one 0.3 us,
+    and a flight builds one a tick. Nothing changes a sample once made (``replace`` copies)."""
 
     t: float
     altitude_m: float
@@ -265,7 +267,13 @@ class Flight:
 def book_flight(engine_name: str = "F1", engines: int = 1, payload: float = 0.0,
                 diameter: float = 10.0, dt: float = 1.0) -> Flight:
     """The RocketSimulator's run: one sample a tick until the first tick with ``t > burn
-    time`` (see the module docstring)."""
+    time`` (see the module docstring).
+
+    The book's arithmetic, operation for operation, on the six components that change (vy,
+    y, mdot and the pitch rate stay 0 or constant); the air from the book atmosphere's lean
+    path (pressure and density only); the acceleration at the end of a step computed once,
+    for its sample and for the next step's first stage. 4.3 us a step here, 13x the Java
+    (benchmarks/bench_rocket.py)."""
     eng = engine(engine_name)
     if not (isinstance(engines, int) and 1 <= engines <= 50):
         raise ValueError(f"engines must be an integer in [1, 50], got {engines!r}")
@@ -275,53 +283,74 @@ def book_flight(engine_name: str = "F1", engines: int = 1, payload: float = 0.0,
     m0 = book_liftoff_mass(eng, engines, payload)
     cd, area = 0.5, 0.25 * math.pi * diameter * diameter
     rate = -80.0 * math.pi / (180.0 * eng.burn_time)
-
-    def rhs(q: Sequence[float]) -> list[float]:
-        vx, vz, z, mdot, m, omega, theta = q[0], q[4], q[5], q[6], q[7], q[8], q[9]
-        v = math.sqrt(vx * vx + q[2] * q[2] + vz * vz)
-        air = atmosphere(z, book=True)
-        thrust = engines * (eng.thrust_vac - (eng.thrust_vac - eng.thrust_sl)
-                            * (air.pressure_Pa / P0))
-        drag = 0.5 * cd * air.density_kgpm3 * v * v * area
-        g = 9.80665 * BOOK_RE * BOOK_RE / (BOOK_RE + z) ** 2.0
-        fx = (thrust - drag) * math.cos(theta)
-        fz = (thrust - drag) * math.sin(theta) - m * g
-        return [fx / m, vx, 0.0, 0.0, fz / m, vz, 0.0, -(mdot * engines), 0.0, omega]
-
-    q = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, eng.mdot, m0, rate, 0.5 * math.pi]
-    air0 = atmosphere(0.0, book=True)
     weight = m0 * G0
-    flight = Flight(m0, engines * eng.thrust(air0.pressure_Pa) / weight, book=True)
+    flight = Flight(m0, engines * eng.thrust(atmosphere(0.0, book=True).pressure_Pa) / weight,
+                    book=True)
     if flight.thrust_to_weight < 1.0:  # the book has no pad: it would sink into the ground
         flight.lifted_off = False
         flight.samples.append(Sample(0.0, 0.0, 0.0, 0.0, 90.0, m0))
         return flight
+    air = BOOK.pressure_density  # the two numbers the model reads, without the full record
+    t_vac, t_gap = eng.thrust_vac, eng.thrust_vac - eng.thrust_sl
+    re2 = 9.80665 * BOOK_RE * BOOK_RE
+    cos, sin, sqrt = math.cos, math.sin, math.sqrt
+
+    def accel(vx: float, vz: float, z: float, m: float,
+              theta: float) -> tuple[float, float, float]:
+        """(dvx/dt, dvz/dt, and the density there): the only right-hand side terms that are
+        not a state component (dx/dt = vx, dz/dt = vz, dm/dt = -n*mdot, dpitch/dt = rate; vy,
+        y, mdot and the rate stay 0 or constant, so the state's other four are left out)."""
+        p, rho = air(z)
+        v = sqrt(vx * vx + vz * vz)  # + vy*vy, which is 0.0 and adds nothing
+        net = engines * (t_vac - t_gap * (p / P0)) - 0.5 * cd * rho * v * v * area
+        return (net * cos(theta) / m,
+                (net * sin(theta) - m * (re2 / (BOOK_RE + z) ** 2.0)) / m, rho)
+
+    vx = x = vz = z = 0.0
+    m, theta = m0, 0.5 * math.pi
+    dm, dth = dt * -(eng.mdot * engines), dt * rate  # the same in every stage of a step
+    m_half, th_half = 0.5 * dm, 0.5 * dth
+    m_step = (dm + 2.0 * dm + 2.0 * dm + dm) / 6.0  # the RK4 sum of four equal increments
+    th_step = (dth + 2.0 * dth + 2.0 * dth + dth) / 6.0
+    a1 = accel(vx, vz, z, m, theta)
     t = 0.0
-    while True:
-        try:
-            d1 = [dt * f for f in rhs(q)]
-            d2 = [dt * f for f in rhs([a + 0.5 * b for a, b in zip(q, d1, strict=True)])]
-            d3 = [dt * f for f in rhs([a + 0.5 * b for a, b in zip(q, d2, strict=True)])]
-            d4 = [dt * f for f in rhs([a + b for a, b in zip(q, d3, strict=True)])]
+    samples = flight.samples
+    while True:  # RK4, d_i = dt*f(stage i), q += (d1 + 2*d2 + 2*d3 + d4)/6, as the book
+        dvx1, dvz1, dx1, dz1 = dt * a1[0], dt * a1[1], dt * vx, dt * vz
+        try:  # each stage's velocity is also the next stage's position increment / dt
+            vx2, vz2 = vx + 0.5 * dvx1, vz + 0.5 * dvz1
+            a = accel(vx2, vz2, z + 0.5 * dz1, m + m_half, theta + th_half)
+            dvx2, dvz2, dx2, dz2 = dt * a[0], dt * a[1], dt * vx2, dt * vz2
+            vx3, vz3 = vx + 0.5 * dvx2, vz + 0.5 * dvz2
+            a = accel(vx3, vz3, z + 0.5 * dz2, m + m_half, theta + th_half)
+            dvx3, dvz3, dx3, dz3 = dt * a[0], dt * a[1], dt * vx3, dt * vz3
+            vx4, vz4 = vx + dvx3, vz + dvz3
+            a = accel(vx4, vz4, z + dz3, m + dm, theta + dth)
+            dvx4, dvz4, dx4, dz4 = dt * a[0], dt * a[1], dt * vx4, dt * vz4
         except ValueError:  # a stage of the step deep underground (past the book's air)
-            last = flight.samples[-1] if flight.samples else Sample(0.0, 0.0, 0.0, 0.0, 90.0,
-                                                                    m0)
+            last = samples[-1] if samples else Sample(0.0, 0.0, 0.0, 0.0, 90.0, m0)
             flight.landed = replace(last, t=t + dt, altitude_m=0.0)
             return flight
-        q = [a + (b + 2.0 * c + 2.0 * d + e) / 6.0 for a, b, c, d, e in
-             zip(q, d1, d2, d3, d4, strict=True)]
+        vx += (dvx1 + 2.0 * dvx2 + 2.0 * dvx3 + dvx4) / 6.0
+        x += (dx1 + 2.0 * dx2 + 2.0 * dx3 + dx4) / 6.0
+        vz += (dvz1 + 2.0 * dvz2 + 2.0 * dvz3 + dvz4) / 6.0
+        z += (dz1 + 2.0 * dz2 + 2.0 * dz3 + dz4) / 6.0
+        m += m_step
+        theta += th_step
         t += dt
-        speed = math.hypot(q[0], q[4])
-        air = atmosphere(q[5], book=True)
-        a = rhs(q)
-        g = 9.80665 * BOOK_RE * BOOK_RE / (BOOK_RE + q[5]) ** 2.0
-        flight.samples.append(Sample(t, q[5], q[1], speed, math.degrees(q[9]), q[7],
-                                     0.5 * air.density_kgpm3 * speed * speed,
-                                     math.hypot(a[0], a[4] + g)))
-        if q[5] < 0.0:  # the book has no ground: stop at the first tick below it
-            before = flight.samples[-2] if len(flight.samples) > 1 else flight.samples[-1]
-            f = before.altitude_m / (before.altitude_m - q[5]) if before.altitude_m > 0 else 1
-            flight.landed = replace(flight.samples[-1], t=t - dt * (1.0 - f), altitude_m=0.0)
+        speed = math.hypot(vx, vz)
+        try:
+            a1 = accel(vx, vz, z, m, theta)  # the next step's first stage too: computed once
+        except ValueError:  # the step ended deep underground: a sample without the air's terms
+            samples.append(Sample(t, z, x, speed, math.degrees(theta), m))
+        else:
+            g = re2 / (BOOK_RE + z) ** 2.0
+            samples.append(Sample(t, z, x, speed, math.degrees(theta), m,
+                                  0.5 * a1[2] * speed * speed, math.hypot(a1[0], a1[1] + g)))
+        if z < 0.0:  # the book has no ground: stop at the first tick below it
+            before = samples[-2] if len(samples) > 1 else samples[-1]
+            f = before.altitude_m / (before.altitude_m - z) if before.altitude_m > 0 else 1
+            flight.landed = replace(samples[-1], t=t - dt * (1.0 - f), altitude_m=0.0)
             return flight
         if t > eng.burn_time:
             break

@@ -95,3 +95,21 @@ def test_geopotential_round_trip() -> None:
 def test_standard_rejects_altitudes_outside_its_range(z: float) -> None:
     with pytest.raises(ValueError, match="altitude"):
         atmosphere(z)
+
+
+def test_the_lean_path_gives_the_full_records_bits() -> None:
+    """pressure_density (the rocket's right-hand side) is the same arithmetic as at():
+    the same two floats at every layer boundary, either side of it, and in between."""
+    for model in (BOOK, USSA76):
+        zs = [z for layer in model.layers for base in (geometric(layer.base_m),)
+              for z in (base - 1e-7, base, base + 1e-7)]
+        zs += [i * 997.3 - 4000.0 for i in range(90)]
+        for z in zs:
+            if not model.min_altitude_m <= z <= model.max_altitude_m:
+                continue
+            air = model.at(z)
+            assert model.pressure_density(z) == (air.pressure_Pa, air.density_kgpm3), z
+    with pytest.raises(ValueError, match="altitude"):
+        USSA76.pressure_density(86000.1)
+    with pytest.raises(ValueError, match="altitude"):
+        BOOK.pressure_density(math.nan)

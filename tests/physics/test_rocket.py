@@ -71,6 +71,14 @@ def test_r3_five_f1_and_a_payload() -> None:
 
 # --- the improved rocket --------------------------------------------------------------------------
 
+def test_a_book_rocket_whose_drag_blows_it_underground_lands_instead_of_raising() -> None:
+    """A 30 m body: drag along the body axis (the book's) throws it ever faster downward until
+    a step ends millions of metres underground, past the book's air; the run is a landing."""
+    run = rk.book_flight("F1", 1, 0.0, 30.0)
+    assert run.landed is not None and run.burnout is None
+    assert run.samples[-1].altitude_m < -3.0e6 and run.landed.altitude_m == 0.0
+
+
 def test_in_vacuum_without_gravity_the_burnout_speed_is_the_rocket_equation() -> None:
     stage = rk.Stage("test", 1, 1e6, 1e6, 300.0, 90000.0, 10000.0)
     rocket = rk.Rocket((stage,), 0.0, 1.0)
