@@ -541,6 +541,11 @@ class RealCar:
     inside the tick (None: the caller shifts, with :meth:`shift`, between ticks)"""
     shifted: list[Shift] = field(default_factory=list)
     """the shifts :attr:`shift_points` started, at their times"""
+    _laws: tuple[object, Callable[[float], tuple[float, float, bool]],
+                 Callable[[float], list[float]]] | None = field(
+        default=None, init=False, repr=False, compare=False)
+    """(the state they were made for, :meth:`_law`, :meth:`_watch`): made again only when
+    the phase or a control changes"""
 
     def __post_init__(self) -> None:
         if self.launch_rpm is None:
@@ -553,85 +558,161 @@ class RealCar:
     def drive_force(self, v: float) -> tuple[float, bool]:
         """The force at the wheels (N, negative: engine braking) at speed ``v`` in this phase,
         and whether the tyres spin."""
-        c = self.car
-        if self.brake or self.phase in ("shift", "stopped"):
-            return 0.0, False
-        if self.phase == "launch":
-            assert self.launch_rpm is not None
-            engine = c.efficiency * c.torque(self.launch_rpm) * c.k(1) * self.throttle
-            grip = c.traction(v)
-            if engine > grip:
-                return c.traction(v, c.mu_spin), True
-            return engine, False
-        rpm = c.rpm_at(v, self.gear)
-        if self.throttle <= 0.0:
-            return -c.engine_braking * rpm / 60.0 * c.k(self.gear), False
-        engine = 0.0 if rpm >= c.limiter else (
-            c.efficiency * c.torque(max(rpm, c.idle_rpm)) * c.k(self.gear) * self.throttle)
-        if self.cruise:  # the throttle that makes up for drag and rolling, if there is one
-            engine = min(engine, c.drag(v) + c.rolling())
-        return min(engine, c.traction(v)), False
+        _, force, spinning = self._current()[0](v)
+        return force, spinning
 
     def accel(self, v: float) -> float:
-        c = self.car
-        force, _ = self.drive_force(v)
-        resist = c.drag(v) + (c.rolling() if v > 0.0 or force > 0.0 else 0.0)  # moving off
-        if self.brake:
-            resist += c.mu_tyre * c.mass * -G
-        return (force - resist) / c.mass
+        """The acceleration (m/s^2) at speed ``v`` in this phase."""
+        return self._current()[0](v)[0]
 
-    def _rk4(self, v: float, h: float) -> tuple[float, float, float]:
-        """One RK4 step of ``h`` s from speed ``v``: (new speed, distance, first stage's
-        acceleration)."""
-        a1 = self.accel(v)
-        a2 = self.accel(v + 0.5 * h * a1)
-        a3 = self.accel(v + 0.5 * h * a2)
-        a4 = self.accel(v + h * a3)
+    def _current(self) -> tuple[Callable[[float], tuple[float, float, bool]],
+                                Callable[[float], list[float]]]:
+        """:meth:`_law` and :meth:`_watch` of the state now, made again only when the phase
+        or a control has changed since they were made."""
+        key = (self.car, self.phase, self.gear, self.throttle, self.brake, self.cruise,
+               self.launch_rpm, self.shift_points)
+        if self._laws is None or self._laws[0] != key:  # Car compares by identity first
+            self._laws = (key, self._law(), self._watch())
+        return self._laws[1], self._laws[2]
+
+    def _law(self) -> Callable[[float], tuple[float, float, bool]]:
+        """This phase's force law as one function of the speed on floats: ``v -> (acceleration,
+        drive force, spinning)``, everything that does not depend on ``v`` worked out once.
+
+        The drive force: nothing while braking, shifting or stopped; at the launch the
+        clutch's torque ``eff*Te(launch rpm)*k1*throttle``, or the sliding tyres' force when
+        that is more than the grip; in gear ``eff*Te(max(rpm, idle))*k*throttle`` (0 past the
+        rev limiter; in cruise no more than drag and rolling), limited by the grip, or the
+        engine braking ``-mu_eb*rpm/60*k`` with the throttle shut. The grip (:meth:`Car.traction`)
+        is ``mu*(W_rear - (D + R)*h/L)/(1 - mu*h/L)``, the drag ``D = 0.5*rho*A*Cd*v^2``. The
+        acceleration is ``(F - D - R - brakes)/m``, rolling ``R`` only once moving or pushed.
+        The arithmetic is :class:`Car`'s, operation for operation (the same bits)."""
+        c = self.car
+        mass, q, rolling = c.mass, 0.5 * c.density * c.area * c.cd, c.rolling()
+        ratio, load = c.cg_height / c.wheelbase, c.rear_weight * c.mass * -G
+        mu, den = c.mu_tyre, 1.0 - c.mu_tyre * ratio
+        mu_s, den_s = c.mu_spin, 1.0 - c.mu_spin * ratio
+        brake = c.mu_tyre * c.mass * -G if self.brake else 0.0
+        braking = self.brake
+        mode = 0 if self.brake or self.phase in ("shift", "stopped") else (
+            1 if self.phase == "launch" else 2)
+        launch = 0.0
+        if mode == 1:
+            assert self.launch_rpm is not None
+            launch = c.efficiency * c.torque(self.launch_rpm) * c.k(1) * self.throttle
+        ratio_g, fd, den_r = c.gears[self.gear - 1], c.final_drive, 2.0 * math.pi * c.wheel_radius
+        k, eff, eb, throttle = c.k(self.gear), c.efficiency, c.engine_braking, self.throttle
+        idle, limiter, cruise, coast = c.idle_rpm, c.limiter, self.cruise, self.throttle <= 0.0
+        (end0, b0, d0), rest = c.torque_curve[0], c.torque_curve[1:]
+        last_b, last_d = c.torque_curve[-1][1], c.torque_curve[-1][2]
+
+        def law(v: float) -> tuple[float, float, bool]:
+            drag = q * v * v
+            spinning = False
+            if mode == 0:
+                force = 0.0
+            elif mode == 1:
+                force = launch
+                if force > mu * (load - (drag + rolling) * ratio) / den:
+                    force, spinning = mu_s * (load - (drag + rolling) * ratio) / den_s, True
+            else:
+                rpm = v * 60.0 * ratio_g * fd / den_r
+                if coast:
+                    force = -eb * rpm / 60.0 * k
+                else:
+                    if rpm >= limiter:
+                        engine = 0.0
+                    else:
+                        r = max(rpm, idle)
+                        b, d = b0, d0
+                        if not r <= end0:  # as Car.segment, NaN included
+                            b, d = last_b, last_d
+                            for end, b1, d1 in rest:
+                                if r < end:
+                                    b, d = b1, d1
+                                    break
+                        engine = eff * (b * r + d) * k * throttle
+                    if cruise:
+                        engine = min(engine, drag + rolling)
+                    force = min(engine, mu * (load - (drag + rolling) * ratio) / den)
+            resist = drag + (rolling if v > 0.0 or force > 0.0 else 0.0)  # moving off
+            if braking:
+                resist += brake
+            return (force - resist) / mass, force, spinning
+
+        return law
+
+    def _rk4(self, law: Callable[[float], tuple[float, float, bool]], v: float,
+             h: float) -> tuple[float, float, float]:
+        """One RK4 step of ``h`` s from speed ``v`` under ``law`` (:meth:`_law`): (new speed,
+        distance, first stage's acceleration)."""
+        a1 = law(v)[0]
+        a2 = law(v + 0.5 * h * a1)[0]
+        a3 = law(v + 0.5 * h * a2)[0]
+        a4 = law(v + h * a3)[0]
         new_v = v + h * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0
         dx = h * (v + 2.0 * (v + 0.5 * h * a1) + 2.0 * (v + 0.5 * h * a2) + (v + h * a3)) / 6.0
         return new_v, dx, a1
 
-    def _watch(self, v: float) -> list[float]:
-        """The event functions of this phase, whose zeros are the corners of its force law or
-        a change of phase: the clutch locking and the tyres starting or stopping to spin at
-        the launch; in gear the torque curve's corners, the idle, the rev limiter, the drive
-        force reaching the tyres' grip, and the rpm of an automatic shift. A step that crosses
-        one is cut there (:meth:`step`)."""
+    def _watch(self) -> Callable[[float], list[float]]:
+        """The event functions of this phase, as one function of the speed, whose zeros are
+        the corners of its force law or a change of phase: the clutch locking and the tyres
+        starting or stopping to spin at the launch; in gear the torque curve's corners, the
+        idle, the rev limiter, the drive force reaching the tyres' grip, and the rpm of an
+        automatic shift. A step that crosses one is cut there (:meth:`step`)."""
         c = self.car
         if self.brake or self.phase in ("shift", "stopped"):
-            return []  # drag and rolling only: smooth
+            return lambda v: []  # drag and rolling only: smooth
+        q, rolling = 0.5 * c.density * c.area * c.cd, c.rolling()
+        ratio, load = c.cg_height / c.wheelbase, c.rear_weight * c.mass * -G
+        mu, den = c.mu_tyre, 1.0 - c.mu_tyre * ratio
+        den_r, fd = 2.0 * math.pi * c.wheel_radius, c.final_drive
         if self.phase == "launch":
             assert self.launch_rpm is not None
             engine = c.efficiency * c.torque(self.launch_rpm) * c.k(1) * self.throttle
-            return [c.rpm_at(v, 1) - self.launch_rpm, engine - c.traction(v)]
-        rpm = c.rpm_at(v, self.gear)
-        out = [rpm - end for end, _, _ in c.torque_curve[:-1]]
-        out += [rpm - c.idle_rpm, rpm - c.limiter]
-        if self.throttle > 0.0 and not self.cruise:
-            engine = c.efficiency * c.torque(max(rpm, c.idle_rpm)) * c.k(self.gear)
-            out.append(engine * self.throttle - c.traction(v))
-        if self.shift_points is not None and self.gear < c.top_gear:
-            out.append(rpm - self.shift_points[self.gear - 1])
-        return out
+            launch, first = self.launch_rpm, c.gears[0]
+            return lambda v: [v * 60.0 * first * fd / den_r - launch,
+                              engine - mu * (load - (q * v * v + rolling) * ratio) / den]
+        ratio_g, k, eff, throttle = c.gears[self.gear - 1], c.k(self.gear), c.efficiency, \
+            self.throttle
+        corners = (*(end for end, _, _ in c.torque_curve[:-1]), c.idle_rpm, c.limiter)
+        grip = self.throttle > 0.0 and not self.cruise
+        shift = (self.shift_points[self.gear - 1] if self.shift_points is not None
+                 and self.gear < c.top_gear else None)
+        torque, idle = c.torque, c.idle_rpm
+
+        def events(v: float) -> list[float]:
+            rpm = v * 60.0 * ratio_g * fd / den_r
+            out = [rpm - corner for corner in corners]
+            if grip:
+                engine = eff * torque(max(rpm, idle)) * k
+                out.append(engine * throttle - mu * (load - (q * v * v + rolling) * ratio) / den)
+            if shift is not None:
+                out.append(rpm - shift)
+            return out
+
+        return events
 
     def _substep(self, v: float, h: float) -> tuple[float, float, float, float]:
         """(step length, new speed, distance, first acceleration): ``h`` s, or less to end
         where a watched event function changes sign (the Illinois method on the length)."""
-        new_v, dx, a1 = self._rk4(v, h)
-        before, after = self._watch(v), self._watch(new_v)
+        law, watch = self._current()
+        rk4 = self._rk4
+        new_v, dx, a1 = rk4(law, v, h)
+        before, after = watch(v), watch(new_v)
         best = h
         for i, (g0, g1) in enumerate(zip(before, after, strict=True)):
             if (g0 < 0.0) == (g1 < 0.0) or abs(g0) <= 1e-9 * (1.0 + abs(g1)):
                 continue
-            g_hi = self._watch(self._rk4(v, best)[0])[i]
+            g_hi = watch(rk4(law, v, best)[0])[i]
             if (g0 < 0.0) == (g_hi < 0.0):
                 continue  # an earlier cut already ends before this one
 
             def g(m: float, i: int = i) -> float:
-                return self._watch(self._rk4(v, m)[0])[i]
+                return watch(rk4(law, v, m)[0])[i]
             best = sign_change(g, 0.0, g0, best, g_hi, 1e-12 * max(h, 1e-3))
         if best < h:
-            new_v, dx, a1 = self._rk4(v, best)
+            new_v, dx, a1 = rk4(law, v, best)
         return best, new_v, dx, a1
 
     def step(self, dt: float = DT) -> None:
@@ -795,9 +876,15 @@ class QuarterMileBatch:
         n, top = len(cars), base.top_gear
         self.k = np.array([[c.k(g) for g in range(1, top + 1)] for c in cars])
         self.rpm_per = self.k * 60.0 / (2.0 * math.pi)
-        self.launch = np.array(launch_rpm if launch_rpm is not None else
-                               [c.best_launch_rpm() for c in cars], dtype=np.float64)
-        shifts = shift_rpm if shift_rpm is not None else [c.optimal_shifts() for c in cars]
+        distinct = dict.fromkeys(cars)  # rows often share a car: its search once per car
+        if launch_rpm is None:
+            best = {c: c.best_launch_rpm() for c in distinct}
+            launch_rpm = [best[c] for c in cars]
+        self.launch = np.array(launch_rpm, dtype=np.float64)
+        if shift_rpm is None:
+            points = {c: c.optimal_shifts() for c in distinct}
+            shift_rpm = [points[c] for c in cars]
+        shifts = shift_rpm
         self.shift_at = np.array([[*s, math.inf] for s in shifts], dtype=np.float64)
         self._launch_force = base.efficiency * base.torques(self.launch) * self.k[:, 0]
         self.v = np.zeros(n)

@@ -276,3 +276,28 @@ def test_distances_never_decrease_so_a_milestone_is_found_by_bisection() -> None
             return None
         for x in (0.0, 1e-9, 18.288, 100.0, 201.168, 402.336, xs[-1], xs[-1] + 1.0):
             assert run.time_at_distance(x) == scanned(x)
+
+
+def test_the_quarter_mile_batch_searches_shift_points_once_per_distinct_car(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Eight rows of two cars: two searches for shift points and two for the launch rpm, and
+    every row gets its own car's."""
+    calls: list[tuple[str, c.Car]] = []
+    shifts, launch = c.Car.optimal_shifts, c.Car.best_launch_rpm
+
+    def counted_shifts(car: c.Car) -> tuple[float, ...]:
+        calls.append(("shifts", car))
+        return shifts(car)
+
+    def counted_launch(car: c.Car) -> float:
+        calls.append(("launch", car))
+        return launch(car)
+    monkeypatch.setattr(c.Car, "optimal_shifts", counted_shifts)
+    monkeypatch.setattr(c.Car, "best_launch_rpm", counted_launch)
+    short = c.with_gears(c.BOXSTER_S, final_drive=3.9)
+    cars = [c.BOXSTER_S, short] * 4
+    batch = c.QuarterMileBatch(cars)
+    assert sorted(kind for kind, _ in calls) == ["launch", "launch", "shifts", "shifts"]
+    for row, car in enumerate(cars):
+        assert list(batch.shift_at[row, :-1]) == list(shifts(car))
+        assert batch.launch[row] == launch(car)
