@@ -6,9 +6,13 @@ one 1280x720 frame (view, banner and hint; mean, p99 and worst, after the off-sc
 warm-up frame the window also draws before play, whose time is the "warm-up" column), and
 how many
 times faster than real time the replays run headless and with every tick
-drawn (``--render``; best of three runs). The budget (DESIGN.md): worst tick
-under 2 ms of CPU, a frame drawn in under 2 ms, ``--render`` at 60x real time
-or more. It asserts nothing: the figures are the result.
+drawn (``--render``; best of three runs).
+
+Then the same figures normalized by the reference loop (benchmarks/reference.py, timed
+before, between and after the games): what they would be on a machine whose loop of 10
+million additions takes 0.5 s, against the targets of issue 25 there: mean draw <= 0.5 ms,
+p99 draw <= 1 ms, worst draw after warm-up <= 3 ms, worst tick <= 1 ms. It asserts
+nothing: the figures are the result.
 
     python benchmarks/bench_replay.py [--game NAME] [--size WxH]
 """
@@ -26,6 +30,7 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 
 import pygame
+from reference import Reference  # benchmarks/reference.py, beside this script
 
 from games.engine import replay as rp
 from games.engine.frame import draw_frame, warm_up
@@ -35,6 +40,8 @@ from games.registry import GAMES, lookup
 
 REPLAYS = Path(__file__).resolve().parent.parent / "tests" / "replays"
 RUNS = 3
+TARGETS_MS = {"mean draw": 0.5, "p99 draw": 1.0, "worst draw": 3.0, "worst tick": 1.0}
+"""issue 25's targets, normalized (a reference loop of 0.5 s)"""
 
 
 def tick_times(replay: rp.Replay) -> list[float]:
@@ -98,6 +105,7 @@ def main() -> None:
     size = tuple(int(v) for v in args.size.lower().split("x"))
     assert len(size) == 2
     init_headless()
+    reference = Reference()
     by_game: dict[str, list[rp.Replay]] = defaultdict(list)
     for path in sorted(REPLAYS.glob("*.json")):
         replay = rp.load(path, lookup)
@@ -105,6 +113,7 @@ def main() -> None:
     print(f"{'game':<15}{'ticks':>7}  {'tick CPU ms: mean':>17} {'p99':>6} {'worst':>6}"
           f"  {'draw ms: mean':>13} {'p99':>6} {'worst':>6} {'warm-up':>7}"
           f"  {'x real time':>11} {'--render':>9}")
+    rows: dict[str, dict[str, float]] = {}
     for name in GAMES:
         if args.game and name != args.game:
             continue
@@ -123,8 +132,20 @@ def main() -> None:
               f" {p99(ticks) * ms:>6.3f} {max(ticks) * ms:>6.2f}"
               f"  {statistics.fmean(draws) * ms:>13.3f} {p99(draws) * ms:>6.3f}"
               f" {max(draws) * ms:>6.2f} {warm * ms:>7.2f}"
-              f"  {headless:>10,.0f}x {rendered:>8,.0f}x")
-
+              f"  {headless:>10,.0f}x {rendered:>8,.0f}x", flush=True)
+        rows[name] = {"mean draw": statistics.fmean(draws) * ms, "p99 draw": p99(draws) * ms,
+                      "worst draw": max(draws) * ms, "worst tick": max(ticks) * ms}
+        reference.sample()
+    print()
+    print(reference.line())
+    print(f"{'normalized ms':<15}" + "".join(f"{k:>12}" for k in TARGETS_MS) + "   meets")
+    print(f"{'target':<15}" + "".join(f"{'<= ' + format(v, 'g'):>12}"
+                                      for v in TARGETS_MS.values()))
+    for name, row in rows.items():
+        norm = {k: reference.normalized(v) for k, v in row.items()}
+        over = [k for k, v in norm.items() if v > TARGETS_MS[k]]
+        print(f"{name:<15}" + "".join(f"{norm[k]:>12.3f}" for k in TARGETS_MS)
+              + ("   yes" if not over else "   NO: " + ", ".join(over)))
 
 if __name__ == "__main__":
     main()
