@@ -60,9 +60,10 @@ Copy: this file alone (the standard library is its only need).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TypeVar
 
 BOOK_DT = 0.08
 """s, the BoatSimulator's tick"""
@@ -193,17 +194,38 @@ def porpoising(boat: Boat, v: float) -> bool:
     return boat.trim_deg > PORPOISING_TRIM_DEG and boat.planing(v) > 0.5
 
 
+_T = TypeVar("_T")
+
+
 def bisect_last(holds: Callable[[float], bool], lo: float, hi: float,
                 steps: int = 60) -> float:
     """The last point found where ``holds`` is true, bisecting ``[lo, hi]`` (true at ``lo``,
     false at ``hi``) ``steps`` times: the boundary to within (hi - lo)/2^steps from below."""
+    return finish(bisecting(holds, lo, hi, steps))
+
+
+def bisecting(holds: Callable[[float], bool], lo: float, hi: float,
+              steps: int = 60) -> Generator[None, None, float]:
+    """:func:`bisect_last` one step at a time: it yields after each test of ``holds`` and
+    returns the point (``yield from`` it, or :func:`finish` it)."""
     for _ in range(steps):
         mid = 0.5 * (lo + hi)
         if holds(mid):
             lo = mid
         else:
             hi = mid
+        yield
     return lo
+
+
+def finish(work: Generator[None, None, _T]) -> _T:
+    """Run a stepwise computation (a generator that yields between its steps) to its end,
+    and return its result."""
+    while True:
+        try:
+            next(work)
+        except StopIteration as end:
+            return end.value  # type: ignore[no-any-return]  # StopIteration.value is Any
 
 
 def smoothstep(a: float, b: float, x: float) -> float:
@@ -736,12 +758,27 @@ def top_speed(boat: Boat, throttle: float = 1.0) -> float:
     """m/s at which a boat accelerating from rest at ``throttle`` settles: the first speed
     where the net force vanishes, scanning up from rest (a boat short of power stops below
     the hump, though its thrust may beat the drag again on the plane), then bisection."""
+    return finish(top_speed_search(boat, throttle))
+
+
+def top_speed_search(boat: Boat, throttle: float = 1.0,
+                     reached: float = 0.0) -> Generator[None, None, float]:
+    """:func:`top_speed` one force evaluation at a time (it yields after each). ``reached``:
+    a speed that a run from rest at ``throttle`` has reached; the net force is positive all
+    the way up to it (the run would have settled below it otherwise), so the scan passes
+    the points below it without evaluating them, and gives the same speed."""
     if acceleration(boat, 1e-6, throttle) <= 0.0:
         return 0.0
+    yield
     lo = 0.0
+    while lo < 150.0 and lo + 2.0 * SETTLE_SCAN < reached:  # the scan's sums; a step's margin
+        lo += SETTLE_SCAN
     while lo < 150.0 and acceleration(boat, lo + SETTLE_SCAN, throttle) > 0.0:
         lo += SETTLE_SCAN
-    return bisect_last(lambda v: acceleration(boat, v, throttle) > 0.0, lo, lo + SETTLE_SCAN)
+        yield
+    yield
+    return (yield from bisecting(lambda v: acceleration(boat, v, throttle) > 0.0, lo,
+                                 lo + SETTLE_SCAN))
 
 
 def speed_at_rpm(boat: Boat, rpm: float) -> float:
@@ -775,8 +812,9 @@ def planing_rpm(boat: Boat, step: float = 25.0) -> float:
 
 
 class CardRun:
-    """A boat test from rest at ``throttle``, run a few RK4 steps at a time (a game builds
-    one over several ticks): every step's time and speed, then :meth:`card`."""
+    """A boat test from rest at ``throttle``, a little at a time (a game builds one over
+    several ticks): the run's RK4 steps, every step's time and speed, then the top-speed
+    search (:func:`top_speed_search`, from the speed the run reached), then :meth:`card`."""
 
     def __init__(self, boat: Boat, throttle: float = 1.0, duration: float = 60.0,
                  dt: float = DT) -> None:
@@ -788,18 +826,36 @@ class CardRun:
         self._t50: float | None = None
         self._t100: float | None = None
         self._plane: float | None = None
+        self._card: TestCard | None = None
+        self._work = self._steps()
+        self.units = 0
+        """units of work done so far (see :meth:`run`)"""
 
     @property
     def done(self) -> bool:
+        """The card is ready."""
+        return self._card is not None
+
+    @property
+    def ran(self) -> bool:
+        """The run itself is over (the top-speed search may still be going)."""
         return self.times[-1] >= self.duration - 1e-9
 
-    def run(self, steps: int) -> bool:
-        """Up to ``steps`` more steps; True when the test is over."""
+    def run(self, steps: int | None = None) -> bool:
+        """Up to ``steps`` more units of work (None: all of it): an RK4 step of the run (four
+        force evaluations), or one force evaluation of the search after it. True when the
+        card is ready."""
+        taken = 0
+        while self._card is None and (steps is None or taken < steps):
+            next(self._work, None)  # the last step makes the card and ends the generator
+            taken += 1
+        self.units += taken
+        return self.done
+
+    def _steps(self) -> Generator[None, None, None]:
         boat, dt = self.boat, self.dt
         v, t = self.speeds[-1], self.times[-1]
-        for _ in range(steps):
-            if t >= self.duration - 1e-9:
-                break
+        while t < self.duration - 1e-9:
             nv = step_speed(boat, v, self.throttle, dt)
             nt = t + dt
             if self._t50 is None and nv >= 50 / 3.6 > v:
@@ -814,18 +870,18 @@ class CardRun:
             v, t = nv, nt
             self.times.append(t)
             self.speeds.append(v)
-        return self.done
+            yield
+        top = yield from top_speed_search(boat, self.throttle, max(self.speeds))
+        f90 = 1.0 + 2.0 * _inverse_smoothstep(0.9)  # planing speed: the hull 90 % up
+        planing_v = f90 * math.sqrt(G * boat.volume ** (1.0 / 3.0))
+        self._card = TestCard(dict(self._at), self._t50, self._t100, top * 3.6, self._plane,
+                              planing_v * 3.6, thrust(boat, top, self.throttle)[1])
 
     def card(self) -> TestCard:
         """The test card (run the test to its end first)."""
-        if not self.done:
+        if self._card is None:
             raise ValueError("the boat test has not run to its end yet")
-        boat = self.boat
-        f90 = 1.0 + 2.0 * _inverse_smoothstep(0.9)  # planing speed: the hull 90 % up
-        planing_v = f90 * math.sqrt(G * boat.volume ** (1.0 / 3.0))
-        top = top_speed(boat, self.throttle)
-        return TestCard(dict(self._at), self._t50, self._t100, top * 3.6, self._plane,
-                        planing_v * 3.6, thrust(boat, top, self.throttle)[1])
+        return self._card
 
 
 def test_card(boat: Boat, throttle: float = 1.0, duration: float = 60.0,
@@ -833,7 +889,7 @@ def test_card(boat: Boat, throttle: float = 1.0, duration: float = 60.0,
     """The force model's test card at ``throttle`` from rest (RK4 steps of ``dt``; times and
     speeds interpolated between the steps)."""
     job = CardRun(boat, throttle, duration, dt)
-    job.run(math.ceil(duration / dt) + 1)
+    job.run()
     return job.card()
 
 

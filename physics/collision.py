@@ -81,6 +81,18 @@ def dot(a: Sequence[float] | FloatArray, b: Sequence[float] | FloatArray) -> flo
     return total
 
 
+def cross3(a: FloatArray, b: FloatArray) -> FloatArray:
+    """The cross product of two 3-vectors, in Python floats: ``np.cross``'s products and
+    differences in its order (so the same bits), without its 20 us of array handling.
+
+    >>> cross3(np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])).tolist()
+    [0.0, 0.0, 1.0]
+    """
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _check_mass(name: str, m: float, allow_inf: bool = True) -> None:
     ok = m > 0.0 and (math.isfinite(m) or (allow_inf and m == math.inf))
     if not ok:
@@ -168,7 +180,7 @@ def _vec(name: str, v: Sequence[float] | FloatArray) -> FloatArray:
     a = np.asarray(v, dtype=np.float64)
     if a.shape not in ((2,), (3,)):
         raise ValueError(f"{name} must be a 2-D or 3-D vector, got shape {a.shape}")
-    if not np.all(np.isfinite(a)):
+    if not all(map(math.isfinite, a.tolist())):  # np.all(np.isfinite) costs 3 us on 3 numbers
         raise ValueError(f"{name} must be finite, got {list(a)}")
     return a
 
@@ -234,7 +246,7 @@ class Body:
             raise ValueError(
                 f"spin must have shape {want} for a {v.shape[0]}-D body, got {w.shape}"
             )
-        if not np.all(np.isfinite(w)):
+        if not all(map(math.isfinite, np.ravel(w).tolist())):
             raise ValueError(f"spin must be finite, got {w!r}")
         return cls(mass, v, w, radius, inertia_factor)
 
@@ -303,7 +315,7 @@ def contact_impulse(body1: Body, body2: Body, normal: Sequence[float] | FloatArr
     v1, v2 = _to3(body1.velocity), _to3(body2.velocity)
     w1, w2 = _spin3(body1.spin), _spin3(body2.spin)
     r1, r2 = body1.radius * n, -body2.radius * n
-    u = (v1 + np.cross(w1, r1)) - (v2 + np.cross(w2, r2))
+    u = (v1 + cross3(w1, r1)) - (v2 + cross3(w2, r2))
     un = dot(u, n)
     zero = np.zeros(dim)
     if un <= 0.0:
@@ -320,8 +332,8 @@ def contact_impulse(body1: Body, body2: Body, normal: Sequence[float] | FloatArr
     p = jn * n + pt
     v1n = v1 - body1.inverse_mass * p
     v2n = v2 + body2.inverse_mass * p
-    w1n = w1 + body1.inverse_inertia * np.cross(r1, -p)
-    w2n = w2 + body2.inverse_inertia * np.cross(r2, p)
+    w1n = w1 + body1.inverse_inertia * cross3(r1, -p)
+    w2n = w2 + body2.inverse_inertia * cross3(r2, p)
 
     def back(v: FloatArray, w: FloatArray, b: Body) -> Body:
         if dim == 2:

@@ -59,9 +59,13 @@ RESTITUTION = {"buoy": 0.35, "post": 0.2, "dock": 0.2, "shore": 0.05}
 FRICTION = {"buoy": 0.2, "post": 0.3, "dock": 0.3, "shore": 0.6}
 LOAD_RANGE = (0.0, 800.0)
 """kg of people, fuel and gear on top of the boat's preset loading"""
-CARD_STEPS = 60
-"""boat-test RK4 steps per tick while its screen builds (about 15 us each)"""
+CARD_STEPS = 12
+"""boat-test units of work a tick while its screen builds: RK4 steps of the run (about 60
+us each here), then force evaluations of the top-speed search (15 us): the card of the
+runabout takes 3,063 units, 256 ticks (4.3 s)"""
 CURVE_POINTS = 90
+CURVE_STEP = 12
+"""points of the thrust and resistance curves a tick, after the card (15 us each)"""
 WAKE_EVERY = 2
 """ticks between two wake points"""
 WAKE_POINTS = 120
@@ -222,6 +226,7 @@ class GhostAndCard:
     card_job: pb.CardRun | None
     card: pb.TestCard | None
     curves: tuple[list[float], list[float], list[list[float]]] | None
+    _curve_rows: list[tuple[float, float, list[float]]]
     _card_trim: float | None
     _ghost_next: int
     dt: ClassVar[float]
@@ -247,20 +252,28 @@ class GhostAndCard:
         return self.show_ghost and self._ghost_on_water()
 
     def _build_card(self) -> None:
+        """A tick of the boat test: CARD_STEPS units of the card's work (physics/boat.py's
+        CardRun), then CURVE_STEP points of the curves a tick, so that no tick does more
+        than about half a millisecond of it."""
         boat = self.player.boat
         if self._card_trim != boat.trim_deg:
             self._card_trim = boat.trim_deg
             self.card_job, self.card, self.curves = pb.CardRun(boat), None, None
+            self._curve_rows = []
         job = self.card_job
-        if job is None or self.card is not None:
+        if job is None or self.curves is not None:
             return
-        if job.run(CARD_STEPS):
-            self.card = job.card()
-            top = max(self.card.top_speed_kmh / 3.6 * 1.25, 5.0)
-            speeds = [top * i / (CURVE_POINTS - 1) for i in range(CURVE_POINTS)]
-            parts = [list(pb.resistance(boat, v)) for v in speeds]
-            thrusts = [pb.thrust(boat, v)[0] for v in speeds]
-            self.curves = (speeds, thrusts, parts)
+        if self.card is None:
+            if job.run(CARD_STEPS):
+                self.card = job.card()
+            return
+        top = max(self.card.top_speed_kmh / 3.6 * 1.25, 5.0)
+        rows = self._curve_rows
+        for i in range(len(rows), min(len(rows) + CURVE_STEP, CURVE_POINTS)):
+            v = top * i / (CURVE_POINTS - 1)
+            rows.append((v, pb.thrust(boat, v)[0], list(pb.resistance(boat, v))))
+        if len(rows) == CURVE_POINTS:
+            self.curves = ([r[0] for r in rows], [r[1] for r in rows], [r[2] for r in rows])
 
 
 class Speedboat(GhostAndCard, Game):
@@ -334,6 +347,7 @@ class Speedboat(GhostAndCard, Game):
         self.card_job: pb.CardRun | None = None
         self.card: pb.TestCard | None = None
         self.curves: tuple[list[float], list[float], list[list[float]]] | None = None
+        self._curve_rows: list[tuple[float, float, list[float]]] = []
         self._card_trim: float | None = None
         self.runs = 0
         self._new_run()

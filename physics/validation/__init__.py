@@ -129,7 +129,7 @@ def boat_outputs(inputs: Mapping[str, float | str], output: str) -> float:
         return boat.planing_rpm(hull)
     if output == "peak_bow_rise_deg":
         card = boat.CardRun(hull, throttle, duration=20.0)
-        card.run(10_000)
+        card.run()
         return max(boat.running_trim(hull, v) for v in card.speeds)
     if output == "time_to_plane_s":
         t = boat.test_card(hull, throttle).time_to_plane_s

@@ -20,7 +20,15 @@ from games.engine.frame import draw_frame
 from games.engine.loop import Session
 from games.registry import lookup
 from games.speedboat.course import parse_course
-from games.speedboat.model import HELD, MISSED_S, PENALTY_S, Speedboat
+from games.speedboat.model import (
+    CARD_STEPS,
+    CURVE_POINTS,
+    CURVE_STEP,
+    HELD,
+    MISSED_S,
+    PENALTY_S,
+    Speedboat,
+)
 from games.speedboat.view import SpeedboatView
 from physics import boat as pb
 
@@ -208,10 +216,13 @@ def test_the_boat_test_screen_builds_the_card_over_ticks() -> None:
     assert game.player.boat.mass == pb.RUNABOUT.mass + 300.0
     game.step([("test", None)], game.dt)
     ticks = 1
-    while game.card is None:
+    while game.curves is None:
         game.step([], game.dt)
         ticks += 1
-    assert 10 < ticks < 100
+    job = game.card_job
+    assert job is not None and job.done
+    assert job.units > len(job.times) - 1  # the run's steps, then the search's evaluations
+    assert ticks == math.ceil(job.units / CARD_STEPS) + math.ceil(CURVE_POINTS / CURVE_STEP)
     assert game.card == pb.test_card(game.player.boat)
     assert game.player.motion.values()[:2] == list(game.course.boat_at)  # paused on the water
     assert game.curves is not None

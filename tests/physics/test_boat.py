@@ -195,7 +195,9 @@ def test_the_card_built_a_few_steps_at_a_time_is_the_card() -> None:
     rounds = 0
     while not job.run(37):
         rounds += 1
-    assert rounds == 3000 // 37 and job.card() == whole
+    # 3000 steps of the run, then the top-speed search's evaluations, 37 units a round
+    assert job.units > 3000 and rounds == math.ceil(job.units / 37) - 1
+    assert job.card() == whole
     assert len(job.times) == len(job.speeds) == 3001
 
 
@@ -248,3 +250,16 @@ def test_the_bow_rises_over_the_hump_then_settles_at_the_trim() -> None:
     assert states[0] == "no" and states[-1] == "full"
     firsts = [states.index(s) for s in b.PLANE_STATES]
     assert firsts == sorted(firsts)  # no, then half, then full
+
+
+@pytest.mark.parametrize("boat", [b.RUNABOUT, b.FOUNTAIN_LIGHTNING], ids=lambda x: x.name)
+@pytest.mark.parametrize("throttle", [1.0, 0.3, 0.05])
+def test_the_cards_search_from_the_speed_reached_finds_top_speeds_speed(
+        boat: b.Boat, throttle: float) -> None:
+    """The card starts its top-speed scan at the speed its run reached (the net force is
+    positive below it); the scan up from rest gives the same float, for a boat that planes,
+    one held below the hump and one barely moving."""
+    job = b.CardRun(boat, throttle)
+    job.run()
+    assert job.card().top_speed_kmh == b.top_speed(boat, throttle) * 3.6
+    assert job.units < len(job.times) - 1 + 100  # not the ~260 evaluations of a full scan
