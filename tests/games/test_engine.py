@@ -12,6 +12,7 @@ from games.engine import app, launcher
 from games.engine import replay as rp
 from games.engine.bot import random_command
 from games.engine.commands import RESTART, CommandSpec
+from games.engine.frame import draw_frame
 from games.engine.game import Game
 from games.engine.headless import init_headless
 from games.engine.loop import MAX_FRAME_S, FixedLoop, Session
@@ -20,12 +21,20 @@ from games.registry import GAMES, lookup
 
 from .conftest import GOLDEN
 
+FRAMES = (0.5, 0.45, 1.0, 1.1, 2.0, 3.0, 0.0, 1e3)
+"""frame times the loop is fed cyclically, in ticks: frames of no tick, one, two, three, a
+frame of no time, and a stall (clamped at MAX_FRAME_S); about 1.6 ticks a frame at 20 Hz,
+4.7 at 120 Hz"""
 
-def drive(replay: rp.Replay, frame_times: list[float]) -> str:
-    """Run a replay through the real-time loop, fed the given frame times cyclically."""
-    game_cls, _ = GAMES[replay.game]
+
+def drive(replay: rp.Replay, frame_times: list[float],
+          surface: pygame.Surface | None = None) -> str:
+    """Run a replay through the real-time loop, fed the given frame times cyclically, and
+    draw every frame (the view, the banner and the hint) on ``surface`` if one is given."""
+    game_cls, view_cls = GAMES[replay.game]
     game = game_cls(replay.settings)
     session = Session(game, replay.seed)
+    view = view_cls(game) if surface is not None else None
     loop = FixedLoop(game_cls.dt)
     by_tick = rp.commands_by_tick(replay)
     i = 0
@@ -34,24 +43,23 @@ def drive(replay: rp.Replay, frame_times: list[float]) -> str:
             if session.ticks == replay.ticks:
                 break
             session.tick(by_tick.get(session.ticks, []))
+        if view is not None and surface is not None:
+            draw_frame(view, surface, loop.alpha)
         i += 1
     return game.digest()
 
 
 @pytest.mark.parametrize("path", GOLDEN, ids=lambda p: p.name)
-def test_same_digest_every_run_with_and_without_drawing(path) -> None:  # type: ignore[no-untyped-def]
+def test_a_golden_replay_reaches_its_digest_in_the_real_time_loop_drawn(path) -> None:  # type: ignore[no-untyped-def]
+    """One run of each golden replay, through the window's loop at frame times from 1/144 s
+    to a clamped stall, drawing every frame: the digest it reaches is the one recorded when
+    the replay was made (headless, a tick at a time), so neither frame times nor drawing
+    touch the game, and a rerun gives the same game."""
+    init_headless()
     replay = rp.load(path, lookup)
-    digests = {rp.run(replay, lookup).digest for _ in range(3)}
-    digests.add(rp.run(replay, lookup, render=True, size=(640, 360)).digest)
-    assert len(digests) == 1
-
-
-@pytest.mark.parametrize("path", GOLDEN, ids=lambda p: p.name)
-def test_digest_does_not_depend_on_frame_rate(path) -> None:  # type: ignore[no-untyped-def]
-    replay = rp.load(path, lookup)
-    reference = rp.run(replay, lookup).digest
-    for frames in ([1 / 30], [1 / 60], [1 / 144], [1 / 60] * 20 + [0.5] + [1 / 60] * 20):
-        assert drive(replay, frames) == reference
+    assert replay.expect is not None
+    frames = [f * GAMES[replay.game][0].dt for f in FRAMES]
+    assert drive(replay, frames, pygame.Surface((640, 360))) == replay.expect["digest"]
 
 
 def test_loop_accumulator_clamps_a_stall_and_keeps_the_remainder() -> None:

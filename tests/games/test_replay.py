@@ -37,10 +37,13 @@ def test_there_are_golden_replays() -> None:
 
 
 def test_golden_replays_pass_replay_check(capsys: pytest.CaptureFixture[str]) -> None:
-    """The same code path as `python -m games replay --check tests/replays/*.json`."""
-    assert replay_files([str(p) for p in GOLDEN], check=True) == 0
+    """The same code path as `python -m games replay --check FILE...`, one line a file, on
+    the three shortest goldens (the command line checks them all, test_replay_command_line;
+    test_engine.py runs each once more through the window's loop)."""
+    short = sorted(GOLDEN, key=lambda p: json.loads(p.read_text())["ticks"])[:3]
+    assert replay_files([str(p) for p in short], check=True) == 0
     lines = capsys.readouterr().out.strip().splitlines()
-    assert len(lines) == len(GOLDEN)
+    assert len(lines) == len(short)
     assert all(line.endswith("  ok") for line in lines)
 
 
