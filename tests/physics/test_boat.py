@@ -263,3 +263,17 @@ def test_the_cards_search_from_the_speed_reached_finds_top_speeds_speed(
     job.run()
     assert job.card().top_speed_kmh == b.top_speed(boat, throttle) * 3.6
     assert job.units < len(job.times) - 1 + 100  # not the ~260 evaluations of a full scan
+
+
+def test_a_stepwise_bisection_is_the_bisection() -> None:
+    """bisecting() yields once a test and returns bisect_last's point; finish() runs it."""
+    tests: list[float] = []
+
+    def holds(x: float) -> bool:
+        tests.append(x)
+        return x * x < 2.0
+    work = b.bisecting(holds, 1.0, 2.0, 40)
+    steps = sum(1 for _ in iter(lambda: next(work, "end"), "end"))
+    assert steps == 40 == len(tests)
+    assert b.finish(b.bisecting(holds, 1.0, 2.0, 40)) == b.bisect_last(holds, 1.0, 2.0, 40)
+    assert abs(b.bisect_last(holds, 1.0, 2.0, 40) - math.sqrt(2.0)) < 1e-11

@@ -99,3 +99,51 @@ def test_the_shifts_happen_at_their_rpm_whatever_the_tick() -> None:
         assert run.shifts
         for shift in run.shifts:
             assert shift.rpm_before == pytest.approx(points[shift.gear_from - 1], rel=1e-9)
+
+
+def _plain_accel(state: c.RealCar, v: float) -> tuple[float, float, bool]:
+    """The improved car's force law written plainly with Car's methods (the law the game's
+    closure must equal): (acceleration, drive force, spinning)."""
+    car = state.car
+    spinning = False
+    if state.brake or state.phase in ("shift", "stopped"):
+        force = 0.0
+    elif state.phase == "launch":
+        assert state.launch_rpm is not None
+        force = car.efficiency * car.torque(state.launch_rpm) * car.k(1) * state.throttle
+        if force > car.traction(v):
+            force, spinning = car.traction(v, car.mu_spin), True
+    else:
+        rpm = car.rpm_at(v, state.gear)
+        if state.throttle <= 0.0:
+            force = -car.engine_braking * rpm / 60.0 * car.k(state.gear)
+        else:
+            torque = car.torque(max(rpm, car.idle_rpm))
+            engine = 0.0 if rpm >= car.limiter else (
+                car.efficiency * torque * car.k(state.gear) * state.throttle)
+            if state.cruise:
+                engine = min(engine, car.drag(v) + car.rolling())
+            force = min(engine, car.traction(v))
+    resist = car.drag(v) + (car.rolling() if v > 0.0 or force > 0.0 else 0.0)
+    if state.brake:
+        resist += car.mu_tyre * car.mass * -c.G
+    return (force - resist) / car.mass, force, spinning
+
+
+@pytest.mark.parametrize(("phase", "gear", "throttle", "brake", "cruise", "launch"), [
+    ("launch", 1, 1.0, False, False, 6500.0), ("launch", 1, 0.4, False, False, 3000.0),
+    ("drive", 2, 1.0, False, False, None), ("drive", 4, 0.3, False, True, None),
+    ("drive", 3, 0.0, False, False, None), ("drive", 5, 0.0, True, False, None),
+    ("shift", 2, 1.0, False, False, None), ("stopped", 1, 0.0, False, False, None)])
+def test_the_force_law_closure_is_the_cars_methods_bit_for_bit(
+        phase: str, gear: int, throttle: float, brake: bool, cruise: bool,
+        launch: float | None) -> None:
+    """RealCar's one-function force law gives the same three numbers as Car's methods at
+    speeds from rest past the rev limiter, through every corner of the torque curve."""
+    state = c.RealCar(c.BOXSTER_S, launch_rpm=launch, phase=phase, gear=gear, throttle=throttle,
+                    brake=brake, cruise=cruise)
+    speeds = [0.0, 1e-9, *(0.37 * i for i in range(1, 300))]
+    speeds += [c.BOXSTER_S.speed_at(rpm, gear) for rpm in (1000.0, 4600.0, 7300.0)]
+    for v in speeds:
+        force, spinning = state.drive_force(v)
+        assert (state.accel(v), force, spinning) == _plain_accel(state, v), v

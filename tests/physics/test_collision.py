@@ -14,6 +14,7 @@ from physics.collision import (
     bounce_off_immovable,
     collide_spheres,
     contact_impulse,
+    cross3,
     impulse_1d,
     impulse_at_arm,
     line_of_action,
@@ -293,3 +294,11 @@ def test_a_knock_leaving_the_surface_is_none_and_bad_input_names_itself() -> Non
                 "arm": (0.5, 0.0), "normal": (1.0, 0.0), "e": 0.5, "mu": 0.2, **kwargs}
         with pytest.raises(ValueError, match=word):
             impulse_at_arm(**args)  # type: ignore[arg-type]
+
+
+@settings(max_examples=200)
+@given(st.lists(st.floats(-1e6, 1e6), min_size=6, max_size=6))
+def test_cross3_is_numpys_cross_to_the_bit(v: list[float]) -> None:
+    """The contact impulse's cross products in Python floats equal np.cross's."""
+    a, b = np.array(v[:3]), np.array(v[3:])
+    assert cross3(a, b).tolist() == np.cross(a, b).tolist()

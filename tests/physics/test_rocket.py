@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from physics import rocket as rk
+from physics.atmosphere import atmosphere
 
 MOTORS = Path(__file__).resolve().parents[2] / "assets" / "motors"
 
@@ -274,3 +275,52 @@ def test_cli_a_stage_file_with_a_field_twice_is_refused(tmp_path: Path) -> None:
     done = run_cli("--stages", str(bad))
     assert done.returncode == 2 and "duplicate key 'payload_kg'" in done.stderr
     assert done.stderr.count("\n") == 1
+
+
+def _plain_book_flight(engine_name: str, engines: int, payload: float, diameter: float,
+                       dt: float) -> list[tuple[float, float, float, float, float]]:
+    """The book's RK4 on its ten-component state, written plainly: every stage through the
+    full atmosphere() record. (t, z, x, speed, mass) after each step, to the burn's end."""
+    eng = rk.engine(engine_name)
+    m0 = rk.book_liftoff_mass(eng, engines, payload)
+    area = 0.25 * math.pi * diameter * diameter
+    rate = -80.0 * math.pi / (180.0 * eng.burn_time)
+
+    def rhs(q: list[float]) -> list[float]:
+        v = math.sqrt(q[0] * q[0] + q[2] * q[2] + q[4] * q[4])
+        air = atmosphere(q[5], book=True)
+        thrust = engines * (eng.thrust_vac - (eng.thrust_vac - eng.thrust_sl)
+                            * (air.pressure_Pa / rk.P0))
+        drag = 0.5 * 0.5 * air.density_kgpm3 * v * v * area
+        g = 9.80665 * rk.BOOK_RE * rk.BOOK_RE / (rk.BOOK_RE + q[5]) ** 2.0
+        fx = (thrust - drag) * math.cos(q[9])
+        fz = (thrust - drag) * math.sin(q[9]) - q[7] * g
+        return [fx / q[7], q[0], 0.0, 0.0, fz / q[7], q[4], 0.0, -(q[6] * engines), 0.0, q[8]]
+
+    q = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, eng.mdot, m0, rate, 0.5 * math.pi]
+    out, t = [], 0.0
+    while t <= eng.burn_time and q[5] >= 0.0:
+        d1 = [dt * f for f in rhs(q)]
+        d2 = [dt * f for f in rhs([a + 0.5 * b for a, b in zip(q, d1, strict=True)])]
+        d3 = [dt * f for f in rhs([a + 0.5 * b for a, b in zip(q, d2, strict=True)])]
+        d4 = [dt * f for f in rhs([a + b for a, b in zip(q, d3, strict=True)])]
+        q = [a + (b + 2.0 * c + 2.0 * d + e) / 6.0
+             for a, b, c, d, e in zip(q, d1, d2, d3, d4, strict=True)]
+        t += dt
+        out.append((t, q[5], q[1], math.hypot(q[0], q[4]), q[7]))
+    return out
+
+
+@pytest.mark.parametrize(("engine_name", "engines", "payload", "diameter", "dt"), [
+    ("F1", 1, 0.0, 10.0, 1.0), ("RD-180", 1, 0.0, 10.0, 1.0), ("F1", 5, 1.0e5, 10.0, 1.0),
+    ("F1", 3, 0.0, 4.0, 0.5), ("RD-180", 2, 2.0e4, 6.0, 0.25), ("F1", 1, 0.0, 18.0, 1.0),
+    ("RD-180", 9, 3.0e5, 12.0, 0.1), ("F1", 1, 2.0e5, 10.0, 1.0), ("F1", 1, 0.0, 30.0, 1.0)])
+def test_the_book_rocket_is_the_plain_rk4_of_its_equations_bit_for_bit(
+        engine_name: str, engines: int, payload: float, diameter: float, dt: float) -> None:
+    """book_flight's lean path (six components, the air's two numbers, one evaluation a step
+    reused) is the book's RK4 written plainly, to the last bit: climbs, steps of 0.1-1 s, a
+    heavy, slow rocket, and a wide one that its drag throws underground."""
+    plain = _plain_book_flight(engine_name, engines, payload, diameter, dt)
+    run = rk.book_flight(engine_name, engines, payload, diameter, dt)
+    got = [(s.t, s.altitude_m, s.downrange_m, s.speed_mps, s.mass_kg) for s in run.samples]
+    assert got == plain[:len(got)] and len(got) >= min(len(plain), 3)
