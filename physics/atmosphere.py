@@ -150,19 +150,19 @@ class AtmosphereModel:
         first_top = tops[0] if self.first_layer_inclusive else math.nan  # nan: never equal
         rows = tuple((layer.base_m, layer.lapse_Kpm, layer.base_temperature_K,
                       layer.base_pressure_Pa) for layer in self.layers)
-        at, find, exp = self.at, bisect.bisect_right, math.exp
+        at, find, exp, radius, g0 = self.at, bisect.bisect_right, math.exp, EARTH_RADIUS, G0
 
         def lean(z_m: float) -> tuple[float, float]:
             if not (lo <= z_m <= hi):
                 at(z_m)  # raises, with the message
-            h = z_m * EARTH_RADIUS / (z_m + EARTH_RADIUS)
+            h = z_m * radius / (z_m + radius)
             base, lapse, t0, p0 = rows[0 if h == first_top else find(tops, h)]
             if lapse == 0.0:  # _layer_state's arithmetic, operation for operation
                 t = t0
-                p = p0 * exp(-G0 * (h - base) / (r * t))
+                p = p0 * exp(-g0 * (h - base) / (r * t))
             else:
                 t = t0 + lapse * (h - base)
-                p = p0 * (t0 / t) ** (G0 / (lapse * r))
+                p = p0 * (t0 / t) ** (g0 / (lapse * r))
             return p, p / (r * t)
 
         return lean

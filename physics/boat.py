@@ -836,11 +836,6 @@ class CardRun:
         """The card is ready."""
         return self._card is not None
 
-    @property
-    def ran(self) -> bool:
-        """The run itself is over (the top-speed search may still be going)."""
-        return self.times[-1] >= self.duration - 1e-9
-
     def run(self, steps: int | None = None) -> bool:
         """Up to ``steps`` more units of work (None: all of it): an RK4 step of the run (four
         force evaluations), or one force evaluation of the search after it. True when the

@@ -272,8 +272,8 @@ def book_flight(engine_name: str = "F1", engines: int = 1, payload: float = 0.0,
     The book's arithmetic, operation for operation, on the six components that change (vy,
     y, mdot and the pitch rate stay 0 or constant); the air from the book atmosphere's lean
     path (pressure and density only); the acceleration at the end of a step computed once,
-    for its sample and for the next step's first stage. 4.3 us a step here, 13x the Java
-    (benchmarks/bench_rocket.py)."""
+    for its sample and for the next step's first stage (benchmarks/bench_rocket.py times it
+    beside the same flight in Java)."""
     eng = engine(engine_name)
     if not (isinstance(engines, int) and 1 <= engines <= 50):
         raise ValueError(f"engines must be an integer in [1, 50], got {engines!r}")
@@ -292,7 +292,7 @@ def book_flight(engine_name: str = "F1", engines: int = 1, payload: float = 0.0,
         return flight
     air = BOOK.pressure_density  # the two numbers the model reads, without the full record
     t_vac, t_gap = eng.thrust_vac, eng.thrust_vac - eng.thrust_sl
-    re2 = 9.80665 * BOOK_RE * BOOK_RE
+    re2, re, p0, half_cd = 9.80665 * BOOK_RE * BOOK_RE, BOOK_RE, P0, 0.5 * cd  # local names
     cos, sin, sqrt = math.cos, math.sin, math.sqrt
 
     def accel(vx: float, vz: float, z: float, m: float,
@@ -302,9 +302,8 @@ def book_flight(engine_name: str = "F1", engines: int = 1, payload: float = 0.0,
         y, mdot and the rate stay 0 or constant, so the state's other four are left out)."""
         p, rho = air(z)
         v = sqrt(vx * vx + vz * vz)  # + vy*vy, which is 0.0 and adds nothing
-        net = engines * (t_vac - t_gap * (p / P0)) - 0.5 * cd * rho * v * v * area
-        return (net * cos(theta) / m,
-                (net * sin(theta) - m * (re2 / (BOOK_RE + z) ** 2.0)) / m, rho)
+        net = engines * (t_vac - t_gap * (p / p0)) - half_cd * rho * v * v * area
+        return net * cos(theta) / m, (net * sin(theta) - m * (re2 / (re + z) ** 2.0)) / m, rho
 
     vx = x = vz = z = 0.0
     m, theta = m0, 0.5 * math.pi
