@@ -1,12 +1,16 @@
 """The frame budget of every game, measured on its golden replays (tests/replays/*.json).
 
 Per game it prints: the CPU time of one tick (mean, p99 and worst over every
-tick of its replays, each replay run three times), the wall time of drawing
-one 1280x720 frame (view, banner and hint; mean, p99 and worst, after the off-screen
-warm-up frame the window also draws before play, whose time is the "warm-up" column), and
-how many
-times faster than real time the replays run headless and with every tick
-drawn (``--render``; best of three runs).
+tick of its replays), the wall time of drawing one 1280x720 frame (view, banner and hint;
+mean, p99 and worst, after the off-screen warm-up frame the window also draws before play,
+whose time is the "warm-up" column), and how many times faster than real time the replays
+run headless and with every tick drawn (``--render``; best of three runs).
+
+Each replay is run three times, ticked and drawn, and each tick's and each frame's time is
+the best of its three: the cost of that tick or frame itself. A replay is deterministic, so
+its n-th frame draws the same picture in every run; the slower runs of a frame are the
+machine's other work (another process, on these shared machines), which would otherwise
+set the "worst" columns.
 
 Then the same figures normalized by the reference loop (benchmarks/reference.py, timed
 before, between and after the games): what they would be on a machine whose loop of 10
@@ -24,6 +28,7 @@ import os
 import statistics
 import time
 from collections import defaultdict
+from collections.abc import Iterable
 from pathlib import Path
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
@@ -93,6 +98,11 @@ def times_real_time(replays: list[rp.Replay], render: bool, size: tuple[int, int
     return best
 
 
+def best_of(runs: Iterable[list[float]]) -> list[float]:
+    """Each tick's (or frame's) least time over runs of one replay."""
+    return [min(times) for times in zip(*runs, strict=True)]
+
+
 def p99(values: list[float]) -> float:
     return statistics.quantiles(values, n=100)[98] if len(values) > 1 else values[0]
 
@@ -121,14 +131,16 @@ def main() -> None:
         if not replays:
             print(f"{name:<15}  no golden replay to time")
             continue
-        ticks = [t for r in replays for _ in range(RUNS) for t in tick_times(r)]
-        timed = [draw_times(r, size) for r in replays]  # type: ignore[arg-type]
-        warm = max(w for w, _ in timed)
-        draws = [t for _, frames in timed for t in frames]
+        ticks = [t for r in replays for t in best_of(tick_times(r) for _ in range(RUNS))]
+        warm, draws = 0.0, []
+        for r in replays:
+            timed = [draw_times(r, size) for _ in range(RUNS)]  # type: ignore[arg-type]
+            warm = max(warm, min(w for w, _ in timed))
+            draws += best_of(frames for _, frames in timed)
         headless = times_real_time(replays, False, size)  # type: ignore[arg-type]
         rendered = times_real_time(replays, True, size)  # type: ignore[arg-type]
         ms = 1000.0
-        print(f"{name:<15}{len(ticks) // RUNS:>7}  {statistics.fmean(ticks) * ms:>17.3f}"
+        print(f"{name:<15}{len(ticks):>7}  {statistics.fmean(ticks) * ms:>17.3f}"
               f" {p99(ticks) * ms:>6.3f} {max(ticks) * ms:>6.2f}"
               f"  {statistics.fmean(draws) * ms:>13.3f} {p99(draws) * ms:>6.3f}"
               f" {max(draws) * ms:>6.2f} {warm * ms:>7.2f}"

@@ -44,6 +44,8 @@ from .tones import Tone
 if TYPE_CHECKING:
     import pygame
 
+    from .retained import Retained
+
 __all__ = ["Game", "Score", "Setting", "SettingSpec", "Tone", "View"]
 G = TypeVar("G", bound="Game")
 T = TypeVar("T", bool, int, float, str)
@@ -242,6 +244,16 @@ class View(ABC):
 
     def __init__(self, game: Game) -> None:
         self.game = game
+        self._layers: list[Retained] = []
+
+    def retained(self) -> Retained:
+        """A still layer of this view that draws only what changed (engine/retained.py): the
+        window's overlays, :meth:`invalidate` and :meth:`repaint` reach it through the view."""
+        from .retained import Retained  # here: the rules' module never imports pygame
+
+        layer = Retained()
+        self._layers.append(layer)
+        return layer
 
     @abstractmethod
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
@@ -249,14 +261,23 @@ class View(ABC):
         last tick, for interpolating between the previous and the current state."""
 
     def overlaid(self, rects: list[pygame.Rect]) -> None:
-        """The window drew over these rectangles of the last frame (for a view that redraws
-        only what changed: engine/retained.py). Nothing by default."""
-        return
+        """The window drew over these rectangles of the last frame: each of the view's
+        :meth:`retained` layers restores them on the next."""
+        for layer in self._layers:
+            layer.drew(rects)
 
     def invalidate(self) -> None:
         """The window drew over the frame in ways it does not report (help, pause): the next
-        frame must be drawn whole. Nothing by default."""
-        return
+        frame is drawn whole, from the still layers as they are."""
+        for layer in self._layers:
+            layer.invalidate()
+
+    def repaint(self) -> None:
+        """Forget every still layer and what the surface kept: the next frame paints it all
+        from the state, as a new view would (the test of incremental frames against whole
+        ones; a view's other caches are keyed by what they show)."""
+        for layer in self._layers:
+            layer.forget()
 
     def key(self, name: str) -> None:
         """One of the view's own :attr:`keys` was pressed. Nothing by default."""

@@ -36,6 +36,11 @@ class Retained:
         """Someone else drew over the surface: the next frame redraws it all."""
         self._valid = False
 
+    def forget(self) -> None:
+        """Drop the layer's paint too: the next frame repaints the layer, then all of it."""
+        self._key = _UNPAINTED
+        self._valid = False
+
     def begin(self, surface: pygame.Surface, key: Hashable,
               paint: Callable[[pygame.Surface], None]) -> bool:
         """Start a frame; return True if it is a full one.

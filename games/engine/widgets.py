@@ -322,6 +322,9 @@ class LinePlot:
     unit: str
     capacity: int = 300
     values: deque[float] = field(default_factory=deque)
+    _drawn: tuple[tuple[object, ...], pygame.Surface] | None = field(
+        default=None, init=False, repr=False, compare=False)
+    """what the plot's image shows, and the image (drawn again only when that changes)"""
 
     def add(self, value: float) -> None:
         self.values.append(value)
@@ -334,22 +337,33 @@ class LinePlot:
     def draw(self, surface: pygame.Surface, rect: pygame.Rect,
              color: Color = (120, 220, 140), series: Sequence[float] | None = None) -> None:
         """Draw the plot in ``rect``: its own samples, or the newest ``capacity`` of
-        ``series`` (a model's own list, drawn without copying it into the plot)."""
-        values = self.values if series is None else series[-self.capacity:]
-        surface.blit(shade(rect.size, 190), layout.claim(surface, rect))
-        pygame.draw.rect(surface, (90, 90, 110), rect, 1)
+        ``series`` (a model's own list, drawn without copying it into the plot). The plot
+        is one translucent image, drawn again only when its samples, size, colour or text
+        size change (most frames blit it as it is: a run's plot gains a sample now and
+        then)."""
+        values = tuple(self.values if series is None else series[-self.capacity:])
+        key = (rect.size, color, text_px(15), values)
+        if self._drawn is None or self._drawn[0] != key:
+            self._drawn = key, self._image(rect.size, color, values)
+        surface.blit(self._drawn[1], layout.claim(surface, rect))
+
+    def _image(self, size: tuple[int, int], color: Color,
+               values: tuple[float, ...]) -> pygame.Surface:
+        image = shade(size, 190).copy()  # shade's box is shared: draw on a copy
+        rect = image.get_rect()
+        pygame.draw.rect(image, (90, 90, 110), rect, 1)
         latest = f"{values[-1]:.1f} {self.unit}" if values else "-"
-        text(surface, f"{self.title}: {latest}", (rect.left + 6, rect.top + 3), 15)
+        text(image, f"{self.title}: {latest}", (rect.left + 6, rect.top + 3), 15)
         if len(values) < 2:
-            return
+            return image
         lo, hi = min(values), max(values)
         if hi - lo < 1e-9:
             lo, hi = lo - 1, hi + 1
         inner = rect.inflate(-12, -26).move(0, 9)
-        step = inner.width / (self.capacity - 1)
-        pts = [(inner.left + i * step, inner.bottom - (v - lo) / (hi - lo) * inner.height)
-               for i, v in enumerate(values)]
-        pygame.draw.lines(surface, color, False, pts, 2)
+        xs = inner.left + np.arange(len(values)) * (inner.width / (self.capacity - 1))
+        ys = inner.bottom - (np.array(values) - lo) * (inner.height / (hi - lo))
+        pygame.draw.lines(image, color, False, np.column_stack((xs, ys)).tolist(), 2)
+        return image
 
 
 def gauge(surface: pygame.Surface, center: tuple[int, int], radius: int, value: float,

@@ -11,7 +11,6 @@ from games.engine import widgets as w
 from games.engine.camera import Camera
 from games.engine.commands import Command, CommandSpec
 from games.engine.game import View
-from games.engine.retained import Retained
 from physics import basketball as bb
 
 from .coach import LINE, MADE, MISS, RIM, SWISH, Coach
@@ -52,7 +51,7 @@ class FreeThrowView(View):
         self.show_coach = False
         self.show_path = True  # where the mode allows it
         self.camera: Camera | None = None
-        self._still = Retained()
+        self._still = self.retained()
         """the court for this spot and layout, painted when they change"""
 
     def key(self, name: str) -> None:

@@ -12,7 +12,6 @@ from games.engine import widgets as w
 from games.engine.camera import Camera
 from games.engine.commands import Command
 from games.engine.game import View
-from games.engine.retained import Retained
 
 from .model import (
     BALL_RADIUS,
@@ -57,7 +56,7 @@ class PaddleView(View):
         super().__init__(game)
         self.camera: Camera | None = None
         self._bricks: tuple[object, pygame.Surface, tuple[int, int]] | None = None
-        self._retained = Retained()
+        self._retained = self.retained()
         self._hp: tuple[int, ...] | None = None
         """the bricks' hit points the still layer shows"""
 
@@ -120,12 +119,6 @@ class PaddleView(View):
             drawn.append(w.banner(surface, g.message + "   R: play again", 1.0,
                                   top=round(self.banner_top * height)))
         self._retained.drew(drawn)
-
-    def overlaid(self, rects: list[pygame.Rect]) -> None:
-        self._retained.drew(rects)
-
-    def invalidate(self) -> None:
-        self._retained.invalidate()
 
     def banner_visible(self) -> bool:
         return self.game.phase == "play"

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 import random
+from collections import deque
 from functools import lru_cache
 
 import numpy as np
@@ -17,6 +18,7 @@ from games.engine.camera import Camera
 from games.engine.commands import Command
 from games.engine.game import View
 from physics import boat as pb
+from physics.ode import FloatArray
 
 from .course import BUOY_RADIUS, POST_RADIUS, Course
 from .dash import Dash
@@ -55,6 +57,9 @@ class SpeedboatView(View):
     def __init__(self, game: Speedboat) -> None:
         super().__init__(game)
         self.dash = Dash(game)
+        self._wake_key: object = None
+        self._wake_world: tuple[FloatArray, FloatArray, int, int] = (
+            np.zeros(0), np.zeros(0), 0, 0)
 
     # --- the whole frame ---------------------------------------------------------------
     def camera(self, surface: pygame.Surface) -> Camera:
@@ -178,17 +183,30 @@ class SpeedboatView(View):
         wake = self.game.wake
         if len(wake) < 3:
             return
-        a = np.array(wake)
-        age = np.arange(len(a))[::-1] * (self.game.dt * WAKE_EVERY)  # s since each point
-        spread = 0.5 * self.game.hull.beam + age * np.minimum(a[:, 2], 25.0) * 0.18
-        nx, ny = -np.sin(a[:, 3]), np.cos(a[:, 3])
-        for side in (-1.0, 1.0):
-            xs, ys = a[:, 0] + side * spread * nx, a[:, 1] + side * spread * ny
-            pygame.draw.lines(surface, FOAM, False, cam.project(xs, ys), 2)
-        planing = a[:, 2] > 3.0
-        if planing.sum() > 2:  # the prop wash down the middle
-            pts = cam.project(a[planing, 0], a[planing, 1])
-            pygame.draw.lines(surface, (180, 215, 235), False, pts, max(2, round(cam.scale)))
+        xs, ys, n, wash = self._wake_outline(wake)
+        pts = cam.project(xs, ys)  # both edges and the wash down the middle, in one pass
+        pygame.draw.lines(surface, FOAM, False, pts[:n], 2)
+        pygame.draw.lines(surface, FOAM, False, pts[n:2 * n], 2)
+        if wash > 2:  # the prop wash where it planed
+            pygame.draw.lines(surface, (180, 215, 235), False, pts[2 * n:],
+                              max(2, round(cam.scale)))
+
+    def _wake_outline(self, wake: deque[tuple[float, float, float, float]],
+                      ) -> tuple[FloatArray, FloatArray, int, int]:
+        """The wake in the world: its two edges (spreading with each point's age) and the
+        prop wash, end to end (n points an edge, ``wash`` points of wash). It changes only
+        when the game adds a point (every WAKE_EVERY ticks), so it is kept till then."""
+        key = (tuple(wake), self.game.hull.beam)
+        if self._wake_key != key:
+            a = np.array(wake)
+            age = np.arange(len(a))[::-1] * (self.game.dt * WAKE_EVERY)  # s since each point
+            spread = 0.5 * self.game.hull.beam + age * np.minimum(a[:, 2], 25.0) * 0.18
+            nx, ny = -np.sin(a[:, 3]) * spread, np.cos(a[:, 3]) * spread
+            planing = a[:, 2] > 3.0
+            xs = np.concatenate((a[:, 0] - nx, a[:, 0] + nx, a[planing, 0]))
+            ys = np.concatenate((a[:, 1] - ny, a[:, 1] + ny, a[planing, 1]))
+            self._wake_key, self._wake_world = key, (xs, ys, len(a), int(planing.sum()))
+        return self._wake_world
 
     def _boat(self, surface: pygame.Surface, cam: Camera, runner: Runner,
               ghost: bool = False) -> None:
@@ -244,6 +262,7 @@ def _spans(pts: list[tuple[float, float]], view: pygame.Rect) -> bool:
         max(ys) > view.top
 
 
+@lru_cache(maxsize=64)
 def _shrink(poly: tuple[tuple[float, float], ...], by: float,
             ) -> tuple[tuple[float, float], ...] | None:
     """The polygon pulled toward its centroid by ``by`` m (the grass inside the beach), or

@@ -27,14 +27,25 @@ frame of no time, and a stall (clamped at MAX_FRAME_S); about 1.6 ticks a frame 
 4.7 at 120 Hz"""
 
 
+CHECK_EVERY = 23
+"""every how many frames :func:`drive` also draws the frame whole, with a new view"""
+
+
 def drive(replay: rp.Replay, frame_times: list[float],
           surface: pygame.Surface | None = None) -> str:
     """Run a replay through the real-time loop, fed the given frame times cyclically, and
-    draw every frame (the view, the banner and the hint) on ``surface`` if one is given."""
+    draw every frame (the view, the banner and the hint) on ``surface`` if one is given.
+
+    Every CHECK_EVERY frames, and on the last, the view draws the frame again, whole
+    (:meth:`View.repaint`: every still layer painted again) on a surface filled with magenta
+    first: the frame it drew from its layers and what it kept of the frames before must
+    equal it pixel for pixel. (The same view, not a new one: a camera that follows the ball
+    keeps its framing from frame to frame.)"""
     game_cls, view_cls = GAMES[replay.game]
     game = game_cls(replay.settings)
     session = Session(game, replay.seed)
     view = view_cls(game) if surface is not None else None
+    fresh = pygame.Surface(surface.get_size()) if surface is not None else None
     loop = FixedLoop(game_cls.dt)
     by_tick = rp.commands_by_tick(replay)
     i = 0
@@ -43,8 +54,18 @@ def drive(replay: rp.Replay, frame_times: list[float],
             if session.ticks == replay.ticks:
                 break
             session.tick(by_tick.get(session.ticks, []))
-        if view is not None and surface is not None:
+        if view is not None and surface is not None and fresh is not None:
             draw_frame(view, surface, loop.alpha)
+            if i % CHECK_EVERY == CHECK_EVERY - 1 or session.ticks == replay.ticks:
+                fresh.fill((255, 0, 255))
+                view.repaint()
+                draw_frame(view, fresh, loop.alpha)
+                if pygame.image.tobytes(surface, "RGB") != pygame.image.tobytes(fresh, "RGB"):
+                    name = f"/tmp/{replay.game}-tick{session.ticks}"
+                    pygame.image.save(surface, name + "-kept.png")
+                    pygame.image.save(fresh, name + "-whole.png")
+                    pytest.fail(f"tick {session.ticks}: the kept view's frame differs from"
+                                f" a whole one ({name}-kept.png, {name}-whole.png)")
         i += 1
     return game.digest()
 
@@ -54,7 +75,8 @@ def test_a_golden_replay_reaches_its_digest_in_the_real_time_loop_drawn(path) ->
     """One run of each golden replay, through the window's loop at frame times from 1/144 s
     to a clamped stall, drawing every frame: the digest it reaches is the one recorded when
     the replay was made (headless, a tick at a time), so neither frame times nor drawing
-    touch the game, and a rerun gives the same game."""
+    touch the game, and a rerun gives the same game. Along the way the frames drawn from
+    the view's caches are checked against whole ones (:func:`drive`)."""
     init_headless()
     replay = rp.load(path, lookup)
     assert replay.expect is not None
