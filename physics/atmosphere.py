@@ -140,19 +140,26 @@ class AtmosphereModel:
         """Pressure (Pa) and density (kg/m^3) at ``z_m`` (geometric, m): the two numbers a
         rocket's right-hand side reads, by the same arithmetic as :meth:`at` (so the same
         bits) without building the full record. Raises ValueError where :meth:`at` does."""
-        return self._lean(z_m)
+        p, rho, _ = self.lean(z_m)
+        return p, rho
+
+    def speed_of_sound(self, temperature_K: float) -> float:
+        """m/s in this model's air at ``temperature_K`` (:meth:`at`'s arithmetic)."""
+        return math.sqrt(GAMMA * self.gas_constant * temperature_K)
 
     @cached_property
-    def _lean(self) -> Callable[[float], tuple[float, float]]:
-        """:meth:`pressure_density` as a closure over the layers' numbers (a right-hand side
-        calls it four times a step: each attribute and call it saves counts)."""
+    def lean(self) -> Callable[[float], tuple[float, float, float]]:
+        """Pressure (Pa), density (kg/m^3) and temperature (K) at ``z_m`` (geometric, m), as
+        :meth:`pressure_density` gives the first two: a closure over the layers' numbers (a
+        right-hand side calls it four times a step: each attribute and call it saves
+        counts)."""
         lo, hi, r, tops = self.min_altitude_m, self.max_altitude_m, self.gas_constant, self._tops
         first_top = tops[0] if self.first_layer_inclusive else math.nan  # nan: never equal
         rows = tuple((layer.base_m, layer.lapse_Kpm, layer.base_temperature_K,
                       layer.base_pressure_Pa) for layer in self.layers)
         at, find, exp, radius, g0 = self.at, bisect.bisect_right, math.exp, EARTH_RADIUS, G0
 
-        def lean(z_m: float) -> tuple[float, float]:
+        def lean(z_m: float) -> tuple[float, float, float]:
             if not (lo <= z_m <= hi):
                 at(z_m)  # raises, with the message
             h = z_m * radius / (z_m + radius)
@@ -163,7 +170,7 @@ class AtmosphereModel:
             else:
                 t = t0 + lapse * (h - base)
                 p = p0 * (t0 / t) ** (g0 / (lapse * r))
-            return p, p / (r * t)
+            return p, p / (r * t), t
 
         return lean
 

@@ -64,6 +64,9 @@ from .roots import sign_change
 
 G0 = 9.80665
 """m/s^2, standard gravity"""
+_USSA76_LEAN = USSA76.lean
+"""the improved rocket's air: USSA76's pressure, density and temperature, atmosphere()'s
+numbers without its record"""
 CRASH_SPEED = 10.0
 """m/s: coming down faster than this is a crash, not a landing (a landing leg's limit)"""
 BOOK_RE = 6356766.0
@@ -290,7 +293,7 @@ def book_flight(engine_name: str = "F1", engines: int = 1, payload: float = 0.0,
         flight.lifted_off = False
         flight.samples.append(Sample(0.0, 0.0, 0.0, 0.0, 90.0, m0))
         return flight
-    air = BOOK.pressure_density  # the two numbers the model reads, without the full record
+    air = BOOK.lean  # the numbers the model reads, without the full record
     t_vac, t_gap = eng.thrust_vac, eng.thrust_vac - eng.thrust_sl
     re2, re, p0, half_cd = 9.80665 * BOOK_RE * BOOK_RE, BOOK_RE, P0, 0.5 * cd  # local names
     cos, sin, sqrt = math.cos, math.sin, math.sqrt
@@ -300,7 +303,7 @@ def book_flight(engine_name: str = "F1", engines: int = 1, payload: float = 0.0,
         """(dvx/dt, dvz/dt, and the density there): the only right-hand side terms that are
         not a state component (dx/dt = vx, dz/dt = vz, dm/dt = -n*mdot, dpitch/dt = rate; vy,
         y, mdot and the rate stay 0 or constant, so the state's other four are left out)."""
-        p, rho = air(z)
+        p, rho, _ = air(z)
         v = sqrt(vx * vx + vz * vz)  # + vy*vy, which is 0.0 and adds nothing
         net = engines * (t_vac - t_gap * (p / p0)) - half_cd * rho * v * v * area
         return net * cos(theta) / m, (net * sin(theta) - m * (re2 / (re + z) ** 2.0)) / m, rho
@@ -399,10 +402,21 @@ class Motor:
         """s of the curve's points (its corners), once."""
         return tuple(p[0] for p in self.curve)
 
-    @property
+    @cached_property
     def total_impulse(self) -> float:
         """N*s, the area under the curve (trapezoids, from (0, 0))."""
         return self._impulse_to(self.burn_time)
+
+    @cached_property
+    def _impulses(self) -> tuple[float, ...]:
+        """N*s from ignition to each point of the curve (trapezoids from (0, 0)), summed in
+        order, then the whole: ``_impulse_to``'s running totals, once."""
+        totals, total, prev = [0.0], 0.0, (0.0, 0.0)
+        for point in self.curve:
+            total += 0.5 * (prev[1] + point[1]) * (point[0] - prev[0])
+            totals.append(total)
+            prev = point
+        return tuple(totals)
 
     def thrust(self, t: float) -> float:
         """N at ``t`` s after ignition: linear between the points, from (0, 0)."""
@@ -414,14 +428,14 @@ class Motor:
         return f0 + (f1 - f0) * (t - t0) / (t1 - t0)
 
     def _impulse_to(self, t: float) -> float:
-        total, prev = 0.0, (0.0, 0.0)
-        for point in self.curve:
-            if point[0] >= t:
-                f = self.thrust(t)
-                return total + 0.5 * (prev[1] + f) * (t - prev[0])
-            total += 0.5 * (prev[1] + point[1]) * (point[0] - prev[0])
-            prev = point
-        return total
+        """N*s from ignition to ``t``: the whole trapezoids before the first point at or
+        after ``t`` (their running total, kept), then the part of the next one up to ``t``
+        (the same sums in the same order as walking the curve, so the same bits)."""
+        i = bisect.bisect_left(self.times, t)
+        if i == len(self.curve):
+            return self._impulses[i]
+        prev = (0.0, 0.0) if i == 0 else self.curve[i - 1]
+        return self._impulses[i] + 0.5 * (prev[1] + self.thrust(t)) * (t - prev[0])
 
     def mass(self, t: float) -> float:
         """kg of the motor at ``t``: the propellant burns in proportion to the impulse."""
@@ -699,6 +713,7 @@ class _Forces:
     air: bool
     gravity: bool
     stages: list[Stage]
+    _above: tuple[float, ...]
     s: _State
     t: float
     index: int
@@ -731,12 +746,12 @@ class _Forces:
     def _air(self, alt: float) -> tuple[float, float, float]:
         if not self.air or alt > TOP_OF_AIR:
             return 0.0, 0.0, 300.0
-        a = atmosphere(max(alt, -4999.0))
-        return a.pressure_Pa, a.density_kgpm3, a.speed_of_sound_mps
+        p, rho, t = _USSA76_LEAN(max(alt, -4999.0))  # atmosphere()'s numbers, leaner
+        return p, rho, USSA76.speed_of_sound(t)
 
     def mass(self, now: float) -> float:
         """kg at ``now`` within the step being taken (or after it)."""
-        above = self.rocket.payload + sum(st.mass for st in self.stages[self.index + 1:])
+        above = self._above[self.index]
         st = self.stage
         if st.motor is not None:
             return above + st.mass_at(now - self.lit_at)
@@ -861,6 +876,9 @@ class RocketSim(_Forces):
         self.air, self.gravity = air, gravity
         self.rod_length, self.ejection_delay = rod_length, ejection_delay
         self.stages = list(rocket.stages)
+        self._above = tuple(rocket.payload + sum(st.mass for st in self.stages[i + 1:])
+                            for i in range(len(self.stages)))
+        """kg over each stage (the payload and the full stages above it), summed once"""
         self.s = _State(0.0, EARTH_R, 0.0, 0.0)
         self.t = 0.0
         self.index, self.lit_at = 0, 0.0

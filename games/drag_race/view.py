@@ -4,10 +4,13 @@ tachometer and speedometer, gear and shift light, live plots, the dyno and the t
 from __future__ import annotations
 
 import math
+from collections.abc import Hashable
+from functools import lru_cache
 
 import numpy as np
 import pygame
 
+from games.engine import layout
 from games.engine import widgets as w
 from games.engine.assets import font
 from games.engine.camera import Camera
@@ -39,6 +42,8 @@ GEAR_COLORS = ((240, 90, 80), (245, 170, 70), (230, 220, 90), (120, 210, 110),
                (90, 180, 235), (170, 130, 240))
 SPAN_M = 80.0
 """m of strip across the window"""
+DASH_M = 6.0
+"""m from one dash of the centre line to the next (each 3 m long)"""
 PLOT_POINTS = 300
 """points a live plot draws (the run so far, every k-th tick)"""
 
@@ -57,6 +62,10 @@ class DragRaceView(View):
         super().__init__(game)
         self._speed_plot = w.LinePlot("speed", "km/h", capacity=PLOT_POINTS)
         self._rpm_plot = w.LinePlot("engine", "rpm", capacity=PLOT_POINTS)
+        self._still = self.retained()
+        """the dashboard's still part: its ground, the dials' faces, the labels"""
+        self._dyno = self.retained()
+        """the dyno screen, whole (it changes only when a key changes the set-up)"""
 
     # --- the whole frame ---------------------------------------------------------------
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
@@ -64,10 +73,15 @@ class DragRaceView(View):
         width, height = surface.get_size()
         strip_h = round(height * 0.52)
         if g.show_dyno:
-            surface.fill((16, 18, 24))
-            _dyno(surface, g)
+            self._still.invalidate()
+            self._dyno.begin(surface, self._dyno_key(surface), lambda layer: _dyno(layer, g))
             return
-        surface.fill(GRASS, (0, 0, width, strip_h))
+        self._dyno.invalidate()
+        area = pygame.Rect(0, strip_h, width, height - strip_h)
+        self._still.begin(surface, (surface.get_size(), w.px(100), g.setup_car),
+                          lambda layer: self._paint_still(layer, area))
+        # the strip is drawn whole each frame (a blit of its band and what moves on it),
+        # the dashboard only where its needles, numbers and plots are
         scale = width / SPAN_M
         cam = Camera(pygame.Rect(0, 0, width, strip_h), scale)
         cam.center = (g.player.x + 0.1 * SPAN_M, 0.0)  # ahead of the car, the rival in view
@@ -75,27 +89,29 @@ class DragRaceView(View):
         for lane, color in ((g.opponent, OPPONENT), (g.player, PLAYER)):
             self._car(surface, cam, lane, color)
         self._tree(surface, pygame.Rect(12, 12, 92, strip_h - 24))
-        surface.fill((20, 22, 28), (0, strip_h, width, height - strip_h))
-        self._dash(surface, pygame.Rect(0, strip_h, width, height - strip_h))
+        layout.claim(surface, area)
+        drawn = self._dash(surface, area)
         if g.phase == "done":
-            self._timeslip(surface)
+            drawn.append(self._timeslip(surface))
+        self._still.drew(drawn)
+
+    def _dyno_key(self, surface: pygame.Surface) -> Hashable:
+        """Everything the dyno screen shows."""
+        g = self.game
+        times = g.dyno_prediction()
+        return (surface.get_size(), w.px(100), g.setup_car, tuple(g.shift_points), g.dyno_gear,
+                None if times is None else tuple(times), g.launch_rpm)
 
     # --- the strip --------------------------------------------------------------------------
     def _strip(self, surface: pygame.Surface, cam: Camera) -> None:
+        """The grass, the lanes and the dashes (one blit of a band a dash period wider than
+        the window, shifted with the car), then the marks, the finish and the barrier."""
         left, right = cam.world_left, cam.world_right
         top = cam.to_screen(0, 2 * LANE_Y)[1]
         bottom = cam.to_screen(0, -2 * LANE_Y)[1]
-        surface.fill(ASPHALT, (0, top, surface.get_width(), bottom - top))
-        for y in (LANE_Y, -LANE_Y):  # the rubbered-in groove of each lane
-            gy = cam.to_screen(0, y)[1]
-            surface.fill(ASPHALT_LIGHT, (0, gy - 0.6 * cam.scale, surface.get_width(),
-                                         1.2 * cam.scale))
-        cy = cam.to_screen(0, 0)[1]
-        for x in range(int(left // 6) * 6, int(right) + 6, 6):  # the centre line's dashes
-            x0, _ = cam.to_screen(x, 0)
-            pygame.draw.line(surface, LINE, (x0, cy), (x0 + 3 * cam.scale, cy), 2)
-        for edge in (top, bottom):
-            pygame.draw.line(surface, LINE, (0, edge), (surface.get_width(), edge), 3)
+        band = _band(cam.rect.width, cam.rect.height, cam.scale)
+        shift = round((left % DASH_M) * cam.scale)
+        surface.blit(band, cam.rect, pygame.Rect(shift, 0, cam.rect.width, cam.rect.height))
         self._line(surface, cam, 0.0, "start", LINE)
         for mark, label in MARKS:
             self._line(surface, cam, mark, label, (200, 200, 120))
@@ -174,28 +190,45 @@ class DragRaceView(View):
                    anchor="midbottom")
 
     # --- the dashboard ------------------------------------------------------------------------
-    def _dash(self, surface: pygame.Surface, area: pygame.Rect) -> None:
-        g = self.game
-        s = g.player.state
-        car = g.setup_car
+    def _dials(self, area: pygame.Rect) -> tuple[int, tuple[int, int], tuple[int, int], int]:
+        """The dials' radius and centres, and the x of the gear column."""
         radius = min(area.height // 2 - 14, area.width // 9)
         tach = (area.left + radius + 20, area.centery)
         speedo = (tach[0] + 2 * radius + 24, area.centery)
-        w.gauge(surface, tach, radius, s.rpm, 8000.0, "rpm x 1000", "rpm", car.redline,
-                marker=g.launch_rpm if s.t == 0.0 else None, step=1000.0)
-        w.gauge(surface, speedo, radius, s.speed * 3.6, 300.0, "km/h", "km/h", step=50.0)
-        # gear and the shift light
-        gx = speedo[0] + radius + 30
-        w.text(surface, "gear", (gx, area.top + 14), 14)
-        w.text(surface, str(s.next_gear if s.phase == "shift" else s.gear),
-               (gx, area.top + 32), 56, w.ACCENT, bold=True)
+        return radius, tach, speedo, speedo[0] + radius + 30
+
+    def _paint_still(self, layer: pygame.Surface, area: pygame.Rect) -> None:
+        """The still layer: the dashboard's ground, the dials' faces and the labels (the
+        strip's part of it is never shown: the strip is drawn whole each frame)."""
+        car = self.game.setup_car
+        layer.fill(GRASS)
+        layer.fill((20, 22, 28), area)
+        radius, tach, speedo, gx = self._dials(area)
+        w.gauge_face(layer, tach, radius, 8000.0, "rpm x 1000", car.redline, step=1000.0)
+        w.gauge_face(layer, speedo, radius, 300.0, "km/h", step=50.0)
+        w.text(layer, "gear", (gx, area.top + 14), 14)
+        w.text(layer, "shift", (gx + 80, area.top + 86), 12, anchor="midtop")
+
+    def _dash(self, surface: pygame.Surface, area: pygame.Rect) -> list[pygame.Rect]:
+        """What moves on the dashboard (the faces are in the still layer); its rectangles."""
+        g = self.game
+        s = g.player.state
+        car = g.setup_car
+        radius, tach, speedo, gx = self._dials(area)
+        drawn = [
+            w.gauge_needle(surface, tach, radius, s.rpm, 8000.0, "rpm",
+                           marker=g.launch_rpm if s.t == 0.0 else None),
+            w.gauge_needle(surface, speedo, radius, s.speed * 3.6, 300.0, "km/h"),
+            # gear and the shift light
+            w.text(surface, str(s.next_gear if s.phase == "shift" else s.gear),
+                   (gx, area.top + 32), 56, w.ACCENT, bold=True)]
         points = g.shift_points
         light = (s.phase == "drive" and s.gear < car.top_gear
                  and s.rpm >= points[s.gear - 1] - 300.0)
         ready = light and s.rpm >= points[s.gear - 1] - 1.0
-        pygame.draw.circle(surface, (90, 200, 250) if ready else AMBER if light else (60, 60, 64),
-                           (gx + 80, area.top + 64), 16)
-        w.text(surface, "shift", (gx + 80, area.top + 86), 12, anchor="midtop")
+        drawn.append(pygame.draw.circle(
+            surface, (90, 200, 250) if ready else AMBER if light else (60, 60, 64),
+            (gx + 80, area.top + 64), 16))
         status = self._status()
         lines = [status,
                  f"launch {g.launch_rpm:.0f} rpm (W/S), {g.setting('transmission', str)} shifts",
@@ -204,17 +237,18 @@ class DragRaceView(View):
                  f"{max(BARRIER_M - s.x, 0.0):.0f} m to the barrier: brake (Down)"]
         if s.spinning:
             lines.append("WHEELSPIN: launch rpm too high")
-        w.panel(surface, lines, (gx, area.top + 110), 15)
+        drawn.append(w.panel(surface, lines, (gx, area.top + 110), 15))
         plot_w = min(300, area.right - (gx + 300) - 12)
         if plot_w > 120:
             top = area.top + 10
             h = (area.height - 30) // 2
             every = max(1, math.ceil(len(g.plot_speed) / PLOT_POINTS))  # the whole run
-            self._speed_plot.draw(surface, pygame.Rect(area.right - plot_w - 10, top, plot_w, h),
-                                  series=g.plot_speed[::every])
-            self._rpm_plot.draw(surface, pygame.Rect(area.right - plot_w - 10, top + h + 8,
-                                                     plot_w, h),
-                                (240, 170, 90), series=g.plot_rpm[::every])
+            plots = (pygame.Rect(area.right - plot_w - 10, top, plot_w, h),
+                     pygame.Rect(area.right - plot_w - 10, top + h + 8, plot_w, h))
+            self._speed_plot.draw(surface, plots[0], series=g.plot_speed[::every])
+            self._rpm_plot.draw(surface, plots[1], (240, 170, 90), series=g.plot_rpm[::every])
+            drawn += plots
+        return drawn
 
     def _status(self) -> str:
         g = self.game
@@ -230,8 +264,8 @@ class DragRaceView(View):
             return f"1/4 mile in {et:.3f} s"
         return f"{g.player.state.t:.2f} s"
 
-    def _timeslip(self, surface: pygame.Surface) -> None:
-        """Both cars' timeslips side by side, the result and the best runs so far."""
+    def _timeslip(self, surface: pygame.Surface) -> pygame.Rect:
+        """Both cars' timeslips side by side, the result and the best runs so far; the box."""
         g = self.game
         mine, theirs = g.player.slip(), g.opponent.slip()
 
@@ -262,7 +296,7 @@ class DragRaceView(View):
                                     max(font(w.text_px(size)).size(f)[0] for f in foot) + 32),
                           line * (len(rows) + len(foot) + 2) + 20)
         box.center = (surface.get_width() // 2, round(surface.get_height() * 0.4))
-        surface.blit(w.shade(box.size, 235), box)
+        surface.blit(w.shade(box.size, 235), box)  # the box holds every line of the slip
         x_label, x_you, x_them = box.left + 12 + label_w, box.left + 24 + label_w + col, \
             box.left + 24 + label_w + 2 * col
         y = box.top + 8
@@ -278,12 +312,35 @@ class DragRaceView(View):
         for text_line in foot:
             y += line
             w.text(surface, text_line, (box.left + 12, y), size)
+        return box
+
+
+@lru_cache(maxsize=4)
+def _band(width: int, height: int, scale: float) -> pygame.Surface:
+    """The strip's still pattern (grass, asphalt, each lane's groove, the edge lines and the
+    centre line's dashes) over ``width`` px and one dash period more, the dashes starting at
+    its left edge; the camera centred vertically on the centre line, ``scale`` px/m."""
+    period = DASH_M * scale
+    band = pygame.Surface((width + math.ceil(period) + 1, height))
+    band.fill(GRASS)
+    cy = height // 2  # the camera rectangle's centre row
+    top, bottom = cy - 2 * LANE_Y * scale, cy + 2 * LANE_Y * scale
+    band.fill(ASPHALT, (0, top, band.get_width(), bottom - top))
+    for gy in (cy - LANE_Y * scale, cy + LANE_Y * scale):  # the rubbered-in groove of a lane
+        band.fill(ASPHALT_LIGHT, (0, gy - 0.6 * scale, band.get_width(), 1.2 * scale))
+    for i in range(math.ceil(band.get_width() / period) + 1):  # the centre line's dashes
+        x0 = i * period
+        pygame.draw.line(band, LINE, (x0, cy), (x0 + 3 * scale, cy), 2)
+    for edge in (top, bottom):
+        pygame.draw.line(band, LINE, (0, edge), (band.get_width(), edge), 3)
+    return band
 
 
 # --- the dyno -------------------------------------------------------------------------------
 def _dyno(surface: pygame.Surface, g: DragRace) -> None:
     car = g.setup_car
     width, height = surface.get_size()
+    surface.fill((16, 18, 24))
     w.text(surface, f"Dyno: {car.name}  (G: back to the strip)", (16, 10), 20, w.ACCENT,
            bold=True)
     half = (width - 48) // 2

@@ -110,8 +110,7 @@ def _panel_image(lines: tuple[str, ...], px_size: int, title: str | None,
     y = 5
     for i, row in enumerate(rows):
         heading = bool(title) and i == 0
-        image = font(px_size, heading).render(row, True, ACCENT if heading else WHITE)
-        box.blit(image, (8, y))
+        box.blit(rendered(row, px_size, ACCENT if heading else WHITE, heading), (8, y))
         y += line_h
     return box
 
@@ -371,24 +370,42 @@ def gauge(surface: pygame.Surface, center: tuple[int, int], radius: int, value: 
           marker: float | None = None, step: float | None = None) -> pygame.Rect:
     """A round dial from 0 to ``high`` over 270 degrees: ticks every ``step`` (labelled),
     a red arc from ``red_from``, a ``marker`` line (a set point), the needle at ``value``,
-    and the reading with its ``unit`` below the hub. The face is drawn once per look."""
+    and the reading with its ``unit`` below the hub. The face is drawn once per look.
+    Its rectangle: :func:`gauge_face`, then :func:`gauge_needle` (a view that keeps the
+    face in a still layer draws only the needle)."""
+    rect = gauge_face(surface, center, radius, high, label, red_from, step)
+    gauge_needle(surface, center, radius, value, high, unit, marker)
+    return rect
+
+
+def gauge_face(surface: pygame.Surface, center: tuple[int, int], radius: int, high: float,
+               label: str, red_from: float | None = None, step: float | None = None,
+               ) -> pygame.Rect:
+    """The dial of :func:`gauge` without its needle; its rectangle (claimed)."""
     face = _gauge_face(radius, high, label, red_from, step or high / 8, text_px(12),
                        text_px(13))
-    rect = layout.claim(surface, surface.blit(face, face.get_rect(center=center)))
+    return layout.claim(surface, surface.blit(face, face.get_rect(center=center)))
+
+
+def gauge_needle(surface: pygame.Surface, center: tuple[int, int], radius: int, value: float,
+                 high: float, unit: str, marker: float | None = None) -> pygame.Rect:
+    """The moving part of :func:`gauge`: the marker, the needle, the hub and the reading;
+    the rectangle it covers."""
     cx, cy = center
 
     def at(v: float, r: float) -> tuple[float, float]:
         a = _GAUGE_START - _GAUGE_SWEEP * min(max(v / high, 0.0), 1.0)
         return cx + r * math.cos(a), cy - r * math.sin(a)
 
+    drawn = []
     if marker is not None:
-        pygame.draw.line(surface, (90, 200, 240), at(marker, radius - 2), at(marker, radius - 16),
-                         3)
-    pygame.draw.line(surface, ACCENT, center, at(value, radius - 10), 3)
-    pygame.draw.circle(surface, ACCENT, center, 5)
-    text(surface, f"{value:.0f} {unit}", (cx, cy + round(0.74 * radius)), 16, anchor="center",
-         bold=True)
-    return rect
+        drawn.append(pygame.draw.line(surface, (90, 200, 240), at(marker, radius - 2),
+                                      at(marker, radius - 16), 3))
+    drawn.append(pygame.draw.line(surface, ACCENT, center, at(value, radius - 10), 3))
+    drawn.append(pygame.draw.circle(surface, ACCENT, center, 5))
+    drawn.append(text(surface, f"{value:.0f} {unit}", (cx, cy + round(0.74 * radius)), 16,
+                      anchor="center", bold=True))
+    return drawn[0].unionall(drawn[1:])
 
 
 _GAUGE_START, _GAUGE_SWEEP = math.radians(225), math.radians(270)

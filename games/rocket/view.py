@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pygame
 
 from games.engine import widgets as w
@@ -114,9 +115,8 @@ class RocketView(View):
 
         # the Earth: the arc of its surface across the view
         half = (width / scale) / rk.EARTH_R + 1e-4
-        n = 64
-        pts = [to(rk.EARTH_R * math.sin(phi + a), rk.EARTH_R * math.cos(phi + a))
-               for a in (-half * 1.2 + 2.4 * half * i / n for i in range(n + 1))]
+        arc = phi + np.linspace(-1.2 * half, 1.2 * half, 65)  # 64 chords, in one numpy pass
+        pts = cam.project(rk.EARTH_R * np.sin(arc), rk.EARTH_R * np.cos(arc))
         poly = [*pts, (width + 10, height + 10), (-10, height + 10)]
         pygame.draw.polygon(surface, GROUND, poly)
         pad = [to(rk.EARTH_R * math.sin(a), rk.EARTH_R * math.cos(a))

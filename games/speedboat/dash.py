@@ -6,6 +6,7 @@ screen."""
 from __future__ import annotations
 
 import math
+from collections.abc import Hashable
 from functools import lru_cache
 
 import pygame
@@ -48,11 +49,48 @@ class Dash:
         """px of the dashboard along the bottom"""
         return w.px(160)
 
-    def draw(self, surface: pygame.Surface) -> None:
-        """The clock and splits, the dash along the bottom, the map."""
+    def draw(self, surface: pygame.Surface) -> list[pygame.Rect]:
+        """The clock and splits, the map (over the water, drawn whole each frame), and what
+        moves on the dash along the bottom (over :meth:`paint_still`); the dash's rectangles
+        drawn."""
         self._clock(surface)
-        self._dash(surface)
         self.course_map(surface)
+        return self._dash(surface)
+
+    def still_key(self, surface: pygame.Surface) -> Hashable:
+        """What :meth:`paint_still` paints depends on."""
+        return surface.get_size(), w.px(100), self.game.player.boat
+
+    def paint_still(self, layer: pygame.Surface) -> None:
+        """The dash's still part: its ground, the rpm dial's face, the rudder's slot, the
+        labels and the hull's fixed numbers (the rest of the layer, under the water, is
+        never shown: the water is drawn whole each frame)."""
+        width, height = layer.get_size()
+        boat = self.game.player.boat
+        layer.fill(WATER)
+        dash = pygame.Rect(0, height - self.height, width, self.height)
+        layer.fill(w.PANEL, dash)
+        w.text(layer, "km/h", (dash.left + w.px(180), dash.top + w.px(24)), 16)
+        w.gauge_face(layer, self._dial(dash), w.px(72), 6000.0, "x1000", boat.wot_rpm,
+                     step=1000.0)
+        _, rud, side = self._places(dash)
+        pygame.draw.rect(layer, (50, 54, 64), rud, border_radius=4)
+        for i, line in enumerate((f"{boat.name}, {boat.mass:,.0f} kg",
+                                  f"draft at rest {boat.draft:.2f} m")):
+            w.text(layer, line, (side.right + w.px(16), side.top + i * w.px(18)), 13)
+        w.text(layer, "T: boat test", (side.right + w.px(16), side.top + w.px(112)), 13)
+
+    def _dial(self, dash: pygame.Rect) -> tuple[int, int]:
+        return dash.left + w.px(330), dash.centery
+
+    def _places(self, dash: pygame.Rect) -> tuple[pygame.Rect, pygame.Rect, pygame.Rect]:
+        """The throttle lever's, the rudder's and the side view's rectangles on the dash."""
+        lever = pygame.Rect(dash.left + w.px(420), dash.top + w.px(16), w.px(26),
+                            dash.height - w.px(40))
+        rud = pygame.Rect(lever.right + w.px(30), dash.top + w.px(20), w.px(150), w.px(16))
+        side = pygame.Rect(rud.right + w.px(30), dash.top + w.px(14), w.px(260),
+                           dash.height - w.px(28))
+        return lever, rud, side
 
     def _clock(self, surface: pygame.Surface) -> None:
         """The clock, penalties and splits, top left."""
@@ -79,37 +117,35 @@ class Dash:
         for i, line in enumerate(lines):
             w.text(surface, line, (box.left + w.px(8), box.top + w.px(4) + i * line_h), 16)
 
-    def _dash(self, surface: pygame.Surface) -> None:
-        """Along the bottom: the speed and the plane, the rpm, the lever, the rudder, the trim
-        and the side view, the hull's numbers."""
+    def _dash(self, surface: pygame.Surface) -> list[pygame.Rect]:
+        """Along the bottom, what moves (over :meth:`paint_still`): the speed and the plane,
+        the rpm, the lever, the rudder, the trim and the side view, the hull's numbers; the
+        rectangles drawn."""
         g = self.game
         width, height = surface.get_size()
         m, boat, helm = g.player.motion, g.player.boat, g.player.helm
         speed = m.speed()
-        dash = pygame.Rect(0, height - self.height, width, self.height)
-        surface.fill(w.PANEL, layout.claim(surface, dash))
-        w.text(surface, f"{speed * 3.6:5.1f}", (dash.left + w.px(20), dash.top + w.px(10)), 46,
-               w.ACCENT, bold=True)
-        w.text(surface, "km/h", (dash.left + w.px(180), dash.top + w.px(24)), 16)
-        w.text(surface, f"{speed * 3.6 / 1.852:4.1f} knots",
-               (dash.left + w.px(20), dash.top + w.px(70)), 22)
+        dash = layout.claim(surface, pygame.Rect(0, height - self.height, width, self.height))
         state = g.plane()
-        w.text(surface, {"no": "no plane: displacing", "half": "half plane: over the hump",
-                         "full": "full plane"}[state],
-               (dash.left + w.px(20), dash.top + w.px(104)), 18, PLANE_COLORS[state],
-               bold=True)
+        drawn = [
+            w.text(surface, f"{speed * 3.6:5.1f}", (dash.left + w.px(20), dash.top + w.px(10)),
+                   46, w.ACCENT, bold=True),
+            w.text(surface, f"{speed * 3.6 / 1.852:4.1f} knots",
+                   (dash.left + w.px(20), dash.top + w.px(70)), 22),
+            w.text(surface, {"no": "no plane: displacing", "half": "half plane: over the hump",
+                             "full": "full plane"}[state],
+                   (dash.left + w.px(20), dash.top + w.px(104)), 18, PLANE_COLORS[state],
+                   bold=True)]
         _, rpm = pb.drive_thrust(boat, m.surge, helm.throttle)
-        radius = w.px(72)
-        w.gauge(surface, (dash.left + w.px(330), dash.centery), radius, rpm, 6000.0,
-                "x1000", "rpm", boat.wot_rpm, step=1000.0)
-        lever = self._throttle(surface, dash, helm.throttle)
-        self._rudder_trim(surface, dash, lever, speed)
+        drawn.append(w.gauge_needle(surface, self._dial(dash), w.px(72), rpm, 6000.0, "rpm"))
+        lever, rud, side = self._places(dash)
+        drawn += self._throttle(surface, lever, helm.throttle)
+        drawn += self._rudder_trim(surface, rud, side, speed)
+        return drawn
 
-    def _throttle(self, surface: pygame.Surface, dash: pygame.Rect, throttle: float,
-                  ) -> pygame.Rect:
-        """The throttle lever, green ahead and orange astern of neutral; its rectangle."""
-        lever = pygame.Rect(dash.left + w.px(420), dash.top + w.px(16), w.px(26),
-                            dash.height - w.px(40))
+    def _throttle(self, surface: pygame.Surface, lever: pygame.Rect, throttle: float,
+                  ) -> list[pygame.Rect]:
+        """The throttle lever, green ahead and orange astern of neutral; what it covers."""
         self._lever = lever
         pygame.draw.rect(surface, (50, 54, 64), lever, border_radius=4)
         neutral = self._lever_y(0.0)
@@ -120,51 +156,51 @@ class Dash:
         elif at > neutral:
             pygame.draw.rect(surface, (235, 140, 60), (lever.left, neutral, lever.width,
                                                        at - neutral), border_radius=4)
-        pygame.draw.line(surface, w.WHITE, (lever.left - 4, neutral), (lever.right + 4,
-                                                                       neutral), 2)
+        line = pygame.draw.line(surface, w.WHITE, (lever.left - 4, neutral),
+                                (lever.right + 4, neutral), 2)
         pygame.draw.rect(surface, (150, 150, 160), lever, 1, border_radius=4)
         setting = "idle" if throttle == 0.0 else f"{throttle * 100:.0f} %" if \
             throttle > 0.0 else f"astern {-throttle * 100:.0f} %"
-        w.text(surface, f"throttle {setting}", (lever.centerx, lever.bottom + 2), 12,
-               anchor="midtop")
-        return lever
+        return [lever, line, w.text(surface, f"throttle {setting}",
+                                    (lever.centerx, lever.bottom + 2), 12, anchor="midtop")]
 
-    def _rudder_trim(self, surface: pygame.Surface, dash: pygame.Rect, lever: pygame.Rect,
-                     speed: float) -> None:
-        """The rudder, the trim (and a porpoising warning), the side view, the numbers."""
+    def _rudder_trim(self, surface: pygame.Surface, rud: pygame.Rect, side: pygame.Rect,
+                     speed: float) -> list[pygame.Rect]:
+        """The rudder (over its slot), the trim (and a porpoising warning), the side view,
+        the numbers that change; what they cover."""
         g = self.game
         m, boat, helm = g.player.motion, g.player.boat, g.player.helm
-        rud = pygame.Rect(lever.right + w.px(30), dash.top + w.px(20), w.px(150), w.px(16))
-        pygame.draw.rect(surface, (50, 54, 64), rud, border_radius=4)
         x = rud.centerx - helm.rudder / pb.MAX_RUDDER_DEG * rud.width / 2
-        pygame.draw.line(surface, w.ACCENT, (x, rud.top - 3), (x, rud.bottom + 3), 4)
-        w.text(surface, f"rudder {abs(helm.rudder):.0f} deg"
-               f" {'port' if helm.rudder > 0 else 'starboard' if helm.rudder < 0 else ''}",
-               (rud.centerx, rud.bottom + 3), 12, anchor="midtop")
+        drawn = [
+            pygame.draw.line(surface, w.ACCENT, (x, rud.top - 3), (x, rud.bottom + 3), 4),
+            w.text(surface, f"rudder {abs(helm.rudder):.0f} deg"
+                   f" {'port' if helm.rudder > 0 else 'starboard' if helm.rudder < 0 else ''}",
+                   (rud.centerx, rud.bottom + 3), 12, anchor="midtop")]
         # trim and the side view of the hull on the water
         trim = pb.running_trim(boat, m.surge)
         warn = pb.porpoising(boat, speed)
-        w.text(surface, f"trim {helm.trim:.1f} deg   bow up {trim:.1f} deg",
-               (rud.left, rud.bottom + w.px(26)), 14, (255, 120, 90) if warn else w.WHITE)
-        if warn:
-            w.text(surface, "PORPOISING: trim in (Q)", (rud.left, rud.bottom + w.px(46)), 14,
-                   (255, 120, 90), bold=True)
-        side = pygame.Rect(rud.right + w.px(30), dash.top + w.px(14), w.px(260),
-                           dash.height - w.px(28))
-        if warn:  # porpoising: the bow bobs
+        drawn.append(w.text(surface, f"trim {helm.trim:.1f} deg   bow up {trim:.1f} deg",
+                            (rud.left, rud.bottom + w.px(26)), 14,
+                            (255, 120, 90) if warn else w.WHITE))
+        if warn:  # porpoising: a warning, and the bow bobs
+            drawn.append(w.text(surface, "PORPOISING: trim in (Q)",
+                                (rud.left, rud.bottom + w.px(46)), 14, (255, 120, 90),
+                                bold=True))
             trim += PORPOISE_DEG * math.sin(g.ticks * 0.4)
         self.side_view(surface, side, boat, m.surge, trim)
+        drawn.append(side)
         friction, pressure, air = pb.resistance(boat, speed)
-        lines = [f"{boat.name}, {boat.mass:,.0f} kg", f"draft at rest {boat.draft:.2f} m",
-                 f"wetted {boat.wetted_area(speed):.1f} m^2",
+        lines = [f"wetted {boat.wetted_area(speed):.1f} m^2",
                  f"friction {friction:,.0f} N  air {air:,.0f} N",
                  f"wave, form and lift {pressure:,.0f} N"]
-        for i, line in enumerate(lines):
-            w.text(surface, line, (side.right + w.px(16), side.top + i * w.px(18)), 13)
+        for i, line in enumerate(lines, start=2):  # under the still name and draft
+            drawn.append(w.text(surface, line, (side.right + w.px(16), side.top + i * w.px(18)),
+                                13))
         if g.ghost is not None:
-            w.text(surface, f"ghost of the best run {'on' if g.show_ghost else 'off'} (G)",
-                   (side.right + w.px(16), side.top + w.px(94)), 13, GHOST)
-        w.text(surface, "T: boat test", (side.right + w.px(16), side.top + w.px(112)), 13)
+            drawn.append(w.text(surface, f"ghost of the best run"
+                                f" {'on' if g.show_ghost else 'off'} (G)",
+                                (side.right + w.px(16), side.top + w.px(94)), 13, GHOST))
+        return drawn
 
     def side_view(self, surface: pygame.Surface, rect: pygame.Rect, boat: pb.Boat,
                    v: float, trim_deg: float) -> None:
@@ -225,7 +261,7 @@ class Dash:
         pygame.draw.circle(surface, w.ACCENT, cam.to_screen(g.player.motion.x,
                                                             g.player.motion.y), 4)
 
-    def results(self, surface: pygame.Surface) -> None:
+    def results(self, surface: pygame.Surface) -> pygame.Rect:
         g = self.game
         best = g.best()
         rows = [("run", "time  +penalty  = total    top speed")]
@@ -239,10 +275,21 @@ class Dash:
         rows.append(("par", f"{g.course.par_s:g} s"))
         rows.append(("", "Space: the next run, against the best's ghost"))
         width, height = surface.get_size()
-        w.table(surface, rows, (width // 2, round(height * 0.42)), 17,
-                title=f"{g.course.name}: results")
+        return w.table(surface, rows, (width // 2, round(height * 0.42)), 17,
+                       title=f"{g.course.name}: results")
 
     # --- the boat test ----------------------------------------------------------------------
+    def test_key(self, surface: pygame.Surface) -> Hashable:
+        """Everything :meth:`test_screen` shows: the progress while the test runs, then the
+        card (the curves are computed from the boat)."""
+        g = self.game
+        job, card = g.card_job, g.card
+        if card is None or g.curves is None:
+            shown: object = 0.0 if job is None else round(job.times[-1] / job.duration * 100)
+        else:
+            shown = (card, len(job.times) if job is not None else 0)
+        return surface.get_size(), w.px(100), g.player.boat, shown
+
     def test_screen(self, surface: pygame.Surface) -> None:
         g = self.game
         width, height = surface.get_size()

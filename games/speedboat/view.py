@@ -57,6 +57,10 @@ class SpeedboatView(View):
     def __init__(self, game: Speedboat) -> None:
         super().__init__(game)
         self.dash = Dash(game)
+        self._still = self.retained()
+        """the dashboard's still part (its ground, the dial's face, the labels)"""
+        self._test = self.retained()
+        """the boat-test screen, whole"""
         self._wake_key: object = None
         self._wake_world: tuple[FloatArray, FloatArray, int, int] = (
             np.zeros(0), np.zeros(0), 0, 0)
@@ -77,20 +81,28 @@ class SpeedboatView(View):
         return Camera(view, scale, (m.x + lead_x * k, m.y + lead_y * k))
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        """The water is drawn whole each frame (it follows and zooms with the boat); the
+        dashboard is a still layer, and only its readings are drawn again."""
         w.set_ui_scale(surface)
         g = self.game
-        if g.show_test:
-            self.dash.test_screen(surface)
+        if g.show_test:  # still once the test has run: drawn again only when it changes
+            self._still.invalidate()
+            self._test.begin(surface, self.dash.test_key(surface), self.dash.test_screen)
             return
+        self._test.invalidate()
+        self._still.begin(surface, self.dash.still_key(surface), self.dash.paint_still)
         cam = self.camera(surface)
+        surface.set_clip(cam.rect)  # the world never reaches the dashboard
         self._world(surface, cam)
         self._wake(surface, cam)
         if g.ghost is not None and g.ghost_visible():
             self._boat(surface, cam, g.ghost, ghost=True)
         self._boat(surface, cam, g.player)
-        self.dash.draw(surface)
+        surface.set_clip(None)
+        drawn = self.dash.draw(surface)
         if g.phase == "finished":
-            self.dash.results(surface)
+            drawn.append(self.dash.results(surface))
+        self._still.drew(drawn)
 
     # --- the water and the course ----------------------------------------------------------
     def _world(self, surface: pygame.Surface, cam: Camera) -> None:
@@ -138,8 +150,11 @@ class SpeedboatView(View):
         if not c.circuit:
             gates.append(("FINISH", c.finish))
         post = max(3, round(POST_RADIUS * cam.scale * 1.6))
+        view = cam.rect.inflate(200, 200)
         for label, gate in gates:
             a, b = cam.to_screen(*gate.a), cam.to_screen(*gate.b)
+            if not _spans([a, b], view):
+                continue
             n = max(2, round(math.dist(a, b) / 10))
             for i in range(0, n, 2):  # a dashed line between the posts
                 p = (a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n)

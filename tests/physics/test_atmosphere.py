@@ -98,8 +98,8 @@ def test_standard_rejects_altitudes_outside_its_range(z: float) -> None:
 
 
 def test_the_lean_path_gives_the_full_records_bits() -> None:
-    """pressure_density (the rocket's right-hand side) is the same arithmetic as at():
-    the same two floats at every layer boundary, either side of it, and in between."""
+    """pressure_density and lean (the rockets' right-hand sides) are the same arithmetic as
+    at(): the same floats at every layer boundary, either side of it, and in between."""
     for model in (BOOK, USSA76):
         zs = [z for layer in model.layers for base in (geometric(layer.base_m),)
               for z in (base - 1e-7, base, base + 1e-7)]
@@ -109,6 +109,9 @@ def test_the_lean_path_gives_the_full_records_bits() -> None:
                 continue
             air = model.at(z)
             assert model.pressure_density(z) == (air.pressure_Pa, air.density_kgpm3), z
+            p, rho, t = model.lean(z)  # the improved rocket's: the temperature too
+            assert (p, rho, t) == (air.pressure_Pa, air.density_kgpm3, air.temperature_K), z
+            assert model.speed_of_sound(t) == air.speed_of_sound_mps, z
     with pytest.raises(ValueError, match="altitude"):
         USSA76.pressure_density(86000.1)
     with pytest.raises(ValueError, match="altitude"):
