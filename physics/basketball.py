@@ -988,6 +988,11 @@ class CentreJob:
         self._iterations = 0
         self._settled = np.zeros(len(self.angles), dtype=bool)
 
+    @property
+    def flights(self) -> int:
+        """Tries flown so far (the two starting speeds, then one a secant iteration)."""
+        return len(self._misses)
+
     def _fly(self, speeds: FloatArray) -> CrossingBatch:
         a = self.angles
         ok = np.isfinite(speeds)
@@ -1081,6 +1086,11 @@ def success_map(angles_deg: Sequence[float] | FloatArray,
     return job.result()
 
 
+CENTRE_STEPS = 2
+"""flight steps of the centre-speed search a :meth:`MapJob.run` step takes (0.2-0.4 ms here,
+as a step of the grid does)"""
+
+
 class MapJob:
     """:func:`success_map` a number of steps at a time: one step of the whole grid costs
     about a millisecond, so a game can build the map over its ticks."""
@@ -1118,15 +1128,23 @@ class MapJob:
 
     @property
     def progress(self) -> float:
-        """Fraction of the grid's shots decided, in [0, 1]."""
+        """Fraction of the grid's shots decided, in [0, 1] (then the centre speeds are
+        searched: :attr:`centre_flights`)."""
         return 1.0 - self._shots.live / self._total
 
+    @property
+    def centre_flights(self) -> int:
+        """Flights of the centre-speed search flown so far (0 while the grid's shots fly)."""
+        return self._centre.flights
+
     def run(self, steps: int | None = None) -> bool:
-        """Take up to ``steps`` steps (None: to the end); True when the map is ready."""
+        """Take up to ``steps`` steps (None: to the end); True when the map is ready. Once
+        the grid's shots are decided, a step is CENTRE_STEPS flight steps of the search for
+        each angle's centre speed (one angle per flight: about the cost of a grid step)."""
         if not self._shots.done:
             self._shots.run(steps)
         if self._shots.done and not self._centre.done:
-            self._centre.run(None if steps is None else 4 * steps)
+            self._centre.run(None if steps is None else CENTRE_STEPS * steps)
         return self.done
 
     def result(self) -> SuccessMap:

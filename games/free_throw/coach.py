@@ -52,11 +52,21 @@ class Coach:
         return self.maps.get(self.key(game))
 
     def progress(self, game: FreeThrow) -> float:
+        """Fraction of the grid's shots decided (1 once the map is ready)."""
         if self.map(game) is not None:
             return 1.0
         if self.job is None or self.job[0] != self.key(game):
             return 0.0
         return self.job[1].progress
+
+    def status(self, game: FreeThrow) -> str:
+        """What the coach is working out, while the map is not ready: the grid's shots, then
+        the speed through the rim's centre at each angle (a secant search)."""
+        job = self.job[1] if self.job is not None and self.job[0] == self.key(game) else None
+        if job is None or job.progress < 1.0:
+            # rounded down: "100 %" only once every shot is decided
+            return f"working it out: {math.floor(100 * self.progress(game))} % of the shots"
+        return f"the speed through the rim's centre: try {job.centre_flights + 1}"
 
     def step(self, game: FreeThrow) -> None:
         """One step of the whole grid (about a millisecond), until the map of this spot and
@@ -90,8 +100,8 @@ class Coach:
         angles, speeds = self.grid(g)
         grid = self.map(g)
         if grid is None:
-            w.text(surface, f"working it out: {100 * self.progress(g):.0f} %",
-                   plot.center, 16, anchor="center")
+            w.text(surface, w.fit(self.status(g), 16, plot.width - 8), plot.center, 16,
+                   anchor="center")
         else:
             surface.blit(_map_image(grid.made.tobytes(), grid.made.shape, plot.size), plot)
 

@@ -166,11 +166,17 @@ def test_the_coach_is_the_views_built_over_frames_and_is_the_physics_map() -> No
     view.draw(surface)
     assert view.coach.map(game) is None and 0.0 <= view.coach.progress(game) < 1.0
     frames = 1
+    said = set()
     while view.coach.map(game) is None:
+        said.add(view.coach.status(game))
         view.draw(surface)
         frames += 1
         assert frames < 3000
     assert frames > 50  # spread over many frames, not one
+    # what it says is what it does: never "100 %" while it still works (the centre search)
+    assert not any("100 %" in s for s in said), said
+    assert "working it out: 0 % of the shots" in said
+    assert "the speed through the rim's centre: try 1" in said
     assert game.digest() == before
     angles, speeds = Coach.grid(game)
     direct = bb.success_map(angles, speeds, height=game.release_height,

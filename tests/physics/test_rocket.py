@@ -162,6 +162,28 @@ def test_the_shipped_motors_read_and_have_their_class_impulse() -> None:
         assert motor.mass(motor.burn_time) == pytest.approx(motor.total_kg - motor.propellant_kg)
 
 
+def test_a_motors_impulse_from_its_running_totals_is_the_walk_along_its_curve() -> None:
+    """The impulse to a time comes from totals kept at the curve's points and a bisection;
+    it must be the plain walk along the curve (trapezoids from (0, 0), in order) to the
+    bit, at the points, either side of them, between them and past the end."""
+    def walked(motor: rk.Motor, t: float) -> float:
+        total, prev = 0.0, (0.0, 0.0)
+        for point in motor.curve:
+            if point[0] >= t:
+                return total + 0.5 * (prev[1] + motor.thrust(t)) * (t - prev[0])
+            total += 0.5 * (prev[1] + point[1]) * (point[0] - prev[0])
+            prev = point
+        return total
+
+    for path in sorted(MOTORS.glob("*.eng")):
+        motor = rk.parse_eng(path.read_text(), path.name)
+        times = [motor.burn_time * k / 997 for k in range(1, 1100)]
+        times += [t + d for t, _ in motor.curve for d in (-1e-9, 0.0, 1e-9)]
+        for t in times:
+            assert motor._impulse_to(t) == walked(motor, t), (path.name, t)
+        assert motor.total_impulse == walked(motor, motor.burn_time)
+
+
 def test_the_model_rocket_on_a_c6_5_reaches_the_published_apogee() -> None:
     flight = rk.model_flight(rk.model_rocket(c6()), delay=5.0)
     assert flight.apogee is not None and flight.burnout is not None
