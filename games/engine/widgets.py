@@ -180,11 +180,12 @@ def arrow(surface: pygame.Surface, start: tuple[float, float], end: tuple[float,
 
 
 def power_meter(surface: pygame.Surface, rect: pygame.Rect, fraction: float,
-                label: str = "", marker: float | None = None) -> None:
-    """A horizontal bar filled to ``fraction`` in [0, 1]; an optional marker line."""
+                label: str = "", marker: float | None = None) -> pygame.Rect:
+    """A horizontal bar filled to ``fraction`` in [0, 1]; an optional marker line. The
+    rectangle it covers (claimed)."""
     fraction = min(max(fraction, 0.0), 1.0)
-    layout.claim(surface, rect.inflate(6, 6).union(rect.move(0, -text_px(16) - 6)) if label
-                 else rect.inflate(6, 6))
+    covers = layout.claim(surface, rect.inflate(6, 6).union(rect.move(0, -text_px(16) - 6))
+                          if label else rect.inflate(6, 6))
     pygame.draw.rect(surface, PANEL, rect, border_radius=4)
     fill = rect.inflate(-4, -4)
     fill.width = round(fill.width * fraction)
@@ -196,7 +197,9 @@ def power_meter(surface: pygame.Surface, rect: pygame.Rect, fraction: float,
         x = rect.left + 2 + round((rect.width - 4) * min(max(marker, 0.0), 1.0))
         pygame.draw.line(surface, WHITE, (x, rect.top - 3), (x, rect.bottom + 3), 2)
     if label:
-        text(surface, label, (rect.left, rect.top - 4), 16, anchor="bottomleft")
+        covers = covers.union(text(surface, label, (rect.left, rect.top - 4), 16,
+                                   anchor="bottomleft"))
+    return covers
 
 
 def banner(surface: pygame.Surface, message: str, fade: float = 1.0, size: int = 30,
@@ -240,19 +243,21 @@ def _banner_box(message: str, size: int, max_width: int) -> pygame.Surface:
 TAPE = (255, 235, 120)
 
 
-def tape(surface: pygame.Surface, camera: Camera, ends: tuple[Point, Point] | None) -> None:
+def tape(surface: pygame.Surface, camera: Camera, ends: tuple[Point, Point] | None,
+         ) -> pygame.Rect | None:
     """A measuring tape (camera.py's :class:`~games.engine.camera.Look`): its two ends, and
-    the distance, run and rise between them in metres."""
+    the distance, run and rise between them in metres; the rectangle it covers."""
     if ends is None:
-        return
+        return None
     (x0, z0), (x1, z1) = ends
     a, b = camera.to_screen(x0, z0), camera.to_screen(x1, z1)
-    pygame.draw.line(surface, TAPE, a, b, 2)
+    covers = pygame.draw.line(surface, TAPE, a, b, 2)
     for end in (a, b):
-        pygame.draw.circle(surface, TAPE, end, px(4, 2))
-    text(surface, f"{math.hypot(x1 - x0, z1 - z0):.1f} m  (dx {x1 - x0:+.1f} m,"
-         f" dz {z1 - z0:+.1f} m)", ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2 - 6), 15, TAPE,
-         "midbottom", True)
+        covers.union_ip(pygame.draw.circle(surface, TAPE, end, px(4, 2)))
+    return covers.union(text(surface, f"{math.hypot(x1 - x0, z1 - z0):.1f} m  (dx"
+                             f" {x1 - x0:+.1f} m, dz {z1 - z0:+.1f} m)",
+                             ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2 - 6), 15, TAPE,
+                             "midbottom", True))
 
 
 TrailColor = Callable[[object], Color]
@@ -265,7 +270,7 @@ def draw_trails(surface: pygame.Surface, camera: Camera, flight: FlightTracker,
                 axes: tuple[int, int] = (0, 2), *, color: Color = WHITE, width: int = 2,
                 ghost_color: Color | TrailColor = (120, 160, 220), ghost_width: int = 2,
                 label: TrailLabel | None = None, label_size: int = 15,
-                stack: int | None = None, most: int | None = None) -> None:
+                stack: int | None = None, most: int | None = None) -> pygame.Rect | None:
     """A flight tracker's trails (games/engine/flight.py): its ghosts, oldest first, then
     the current flight in ``color``. ``axes`` picks the two columns drawn (x-z for a side
     view, x-y from above). A ghost is ``ghost_color``, faded toward the background with
@@ -274,9 +279,10 @@ def draw_trails(surface: pygame.Surface, camera: Camera, flight: FlightTracker,
     labels stacked 17 px apart (cycling every ``stack`` ghosts) so that landings close
     together stay readable. ``most`` caps the points drawn of each trail (every k-th, and
     the last: a rocket's path of thousands of ticks costs a frame no more than a golf
-    shot's)."""
+    shot's). The rectangle it covers (None if it drew nothing)."""
     a, b = axes
     ghosts = flight.ghosts
+    drawn: list[pygame.Rect] = []
     n = len(ghosts)
     background = surface.get_at((camera.rect.left + 1, camera.rect.top + 1))[:3]
     for i, (trail, tag) in enumerate(zip(ghosts, flight.tags, strict=True)):
@@ -289,20 +295,22 @@ def draw_trails(surface: pygame.Surface, camera: Camera, flight: FlightTracker,
             (r, g, bl), (br, bg, bb) = ghost_color, background
             c = (round(br + (r - br) * fade), round(bg + (g - bg) * fade),
                  round(bb + (bl - bb) * fade))
-        drawn = _thin(trail, most)
-        pygame.draw.lines(surface, c, False, camera.project(drawn[:, a], drawn[:, b]),
-                          ghost_width)
+        thinned = _thin(trail, most)
+        drawn.append(pygame.draw.lines(surface, c, False,
+                                       camera.project(thinned[:, a], thinned[:, b]),
+                                       ghost_width))
         said = label(trail, tag) if label is not None else None
         if said is not None:
             words, k = said
             sx, sy = camera.to_screen(float(trail[k, a]), float(trail[k, b]))
-            text(surface, words, (sx, sy - 8 - 17 * (i % stack if stack else i)), label_size,
-                 c, "midbottom", True)
+            drawn.append(text(surface, words, (sx, sy - 8 - 17 * (i % stack if stack else i)),
+                              label_size, c, "midbottom", True))
     current = flight.current_points()
     if current is not None and len(current) > 1:
         current = _thin(current, most)
-        pygame.draw.lines(surface, color, False, camera.project(current[:, a], current[:, b]),
-                          width)
+        drawn.append(pygame.draw.lines(surface, color, False,
+                                       camera.project(current[:, a], current[:, b]), width))
+    return drawn[0].unionall(drawn[1:]) if drawn else None
 
 
 def _thin(trail: FloatArray, most: int | None) -> FloatArray:

@@ -19,30 +19,45 @@ def _camera(surface: pygame.Surface) -> Camera:
     return Camera.fit(area, 0.0, 0.0, WIDTH, HEIGHT, margin=0.0)
 
 
+def _paint_still(layer: pygame.Surface, cam: Camera) -> None:
+    """The page, the box (open on the paddle's side) and the caption."""
+    layer.fill((235, 235, 228))
+    box = cam.points([(0, 0), (WIDTH, 0), (WIDTH, HEIGHT), (0, HEIGHT)])
+    left, top = cam.to_screen(0.0, HEIGHT)
+    layer.fill((255, 255, 255), (round(left), round(top), round(WIDTH * cam.scale),
+                                 round(HEIGHT * cam.scale)))
+    pygame.draw.lines(layer, (40, 40, 40), False, box[:4], 2)
+    w.text(layer, "Up/Down or the mouse move the paddle; the ball must be wholly inside"
+           " it to bounce (the book's rule).", (12, layer.get_height() - 8), 15,
+           (60, 60, 60), "bottomleft")
+
+
 class ClassicPaddleView(View):
+    """The box and the caption are a still layer; each frame draws the paddle, the ball and
+    the status line over what they covered the frame before."""
+
     game: ClassicPaddleGame
+
+    def __init__(self, game: ClassicPaddleGame) -> None:
+        super().__init__(game)
+        self._still = self.retained()
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         r = self.game.rules
-        surface.fill((235, 235, 228))
         cam = _camera(surface)
-        box = cam.points([(0, 0), (WIDTH, 0), (WIDTH, HEIGHT), (0, HEIGHT)])
-        left, top = cam.to_screen(0.0, HEIGHT)
-        surface.fill((255, 255, 255), (round(left), round(top), round(WIDTH * cam.scale),
-                                       round(HEIGHT * cam.scale)))
-        pygame.draw.lines(surface, (40, 40, 40), False, box[:4], 2)
+        self._still.begin(surface, (surface.get_size(), w.px(100)),
+                          lambda layer: _paint_still(layer, cam))
         x0, y0 = cam.to_screen(PADDLE_FACE - 10, r.paddle_z + PADDLE_HALF)
-        pygame.draw.rect(surface, (40, 90, 200),
-                         (x0, y0, 10 * cam.scale, 2 * PADDLE_HALF * cam.scale))
+        paddle = pygame.draw.rect(surface, (40, 90, 200),
+                                  (x0, y0, 10 * cam.scale, 2 * PADDLE_HALF * cam.scale))
         bx, bz = cam.to_screen(r.x, r.z)
-        pygame.draw.circle(surface, (200, 40, 40), (bx, bz), RADIUS * cam.scale)
+        ball = pygame.draw.circle(surface, (200, 40, 40), (bx, bz), RADIUS * cam.scale)
         status = "stopped: the ball got past the paddle (R restarts)" if r.stopped else "playing"
-        w.text(surface, f"{self.game.title}   tick {r.ticks}   vx {r.vx:+.0f} vz {r.vz:+.0f}"
-               f" px/s   returns {sum(1 for e in r.events if e[1] == 'paddle')}   {status}",
-               (12, 12), 18, (30, 30, 30))
-        w.text(surface, "Up/Down or the mouse move the paddle; the ball must be wholly inside"
-               " it to bounce (the book's rule).", (12, surface.get_height() - 8), 15,
-               (60, 60, 60), "bottomleft")
+        line = w.text(surface, f"{self.game.title}   tick {r.ticks}   vx {r.vx:+.0f} vz"
+                      f" {r.vz:+.0f} px/s   returns"
+                      f" {sum(1 for e in r.events if e[1] == 'paddle')}   {status}",
+                      (12, 12), 18, (30, 30, 30))
+        self._still.drew([paddle, ball, line])
 
     def mouse_commands(self, event: pygame.event.Event,
                        surface: pygame.Surface) -> list[Command]:
