@@ -45,6 +45,8 @@ class ProjectileView(View):
         """the side view's zoom (the wheel), pan (a drag away from the launcher) and
         measuring tape (right-drag): how the player looks, not the game's state"""
         self.plot = w.LinePlot("ball speed", "m/s", capacity=200)
+        self._still = self.retained()
+        """the sky, the grass, the target and the distance marks, for one framing"""
 
     # --- cameras -----------------------------------------------------------------
     def _extent(self) -> tuple[float, float]:
@@ -58,56 +60,69 @@ class ProjectileView(View):
 
     # --- drawing -----------------------------------------------------------------
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        """The range (sky, grass, target, marks) is a still layer for as long as the framing
+        holds (between shots, and most of a flight); each frame draws what moves over what
+        it covered the frame before: the shots, the aim, the ball, the inset and the HUD."""
         g = self.game
         width, height = surface.get_size()
         ground_px = round(height * 0.82)
-        w.sky(surface, SKY_TOP, SKY_BOTTOM, ground_px)
         right, top = self._extent()
         scene = pygame.Rect(0, 0, width, ground_px)
         scale = min(width / (right + 15.0), ground_px * 0.9 / top)
         own = Camera(scene, scale, (-8.0 + scene.width / scale / 2, scene.height / scale / 2))
         cam = self.side = self.look.apply(own)
-        pygame.draw.rect(surface, GRASS, (0, ground_px, width, height - ground_px))
-        # target band on the ground and the flag
-        x0, _ = cam.to_screen(g.target_m - TARGET_RADIUS_M, 0.0)
-        x1, _ = cam.to_screen(g.target_m + TARGET_RADIUS_M, 0.0)
-        pygame.draw.rect(surface, (90, 180, 90), (x0, ground_px, x1 - x0, 6))
-        fx, fy = cam.to_screen(g.target_m, 0.0)
-        pygame.draw.line(surface, (230, 230, 230), (fx, fy), (fx, fy - 45), 3)
-        pygame.draw.polygon(surface, TARGET, [(fx, fy - 45), (fx + 24, fy - 38), (fx, fy - 31)])
-        # distance marks every 50 m
-        for mark in range(50, int(right) + 1, 50):
-            mx, my = cam.to_screen(float(mark), 0.0)
-            pygame.draw.line(surface, GRASS_DARK, (mx, my), (mx, my + 10), 2)
-            w.text(surface, f"{mark} m", (mx, my + 12), 14, anchor="midtop")
-        # trails: this target's earlier shots as ghosts, the current one bright
-        self._trails(surface, cam)
+        self._still.begin(surface, (surface.get_size(), w.px(100), cam.scale, cam.center,
+                                    g.target_m, int(right) // 50),  # the marks drawn
+                          lambda layer: self._paint_range(layer, cam, ground_px, right))
+        drawn = [self._trails(surface, cam)]
         # launcher and aim arrow
         ox, oy = cam.to_screen(0.0, 0.0)
-        pygame.draw.circle(surface, (60, 60, 70), (ox, oy), 9)
+        drawn.append(pygame.draw.circle(surface, (60, 60, 70), (ox, oy), 9))
         if not g.flying:
             length = 30 + 90 * (g.speed_mps - SPEED_RANGE[0]) / (SPEED_RANGE[1] - SPEED_RANGE[0])
             a = math.radians(g.angle_deg)
-            w.arrow(surface, (ox, oy), (ox + length * math.cos(a), oy - length * math.sin(a)))
+            drawn.append(w.arrow(surface, (ox, oy), (ox + length * math.cos(a),
+                                                     oy - length * math.sin(a))))
         if g.show_forces and not g.flying:
-            self._predicted(surface, cam)
-        w.tape(surface, cam, self.look.tape)
+            drawn.append(self._predicted(surface, cam))
+        drawn.append(w.tape(surface, cam, self.look.tape))
         ball = g.ball_position(alpha)
         if ball is not None:
             bx, bz = cam.to_screen(ball[0], ball[2])
-            pygame.draw.circle(surface, BALL, (bx, bz), w.px(6))
+            drawn.append(pygame.draw.circle(surface, BALL, (bx, bz), w.px(6)))
             pygame.draw.circle(surface, (40, 40, 40), (bx, bz), w.px(6), 1)
             if g.show_forces:
-                self._force_arrows(surface, (bx, bz))
+                drawn += self._force_arrows(surface, (bx, bz))
         inset = pygame.Rect(width - min(360, width // 3) - 12, 12, min(360, width // 3),
                             min(160, height // 4))
         self._inset(surface, inset, ball, right)
+        drawn.append(inset)
         if g.speeds:
-            self.plot.draw(surface, pygame.Rect(inset.left, inset.bottom + 8, inset.width,
-                                                min(90, height // 8)), series=g.speeds)
-        self._hud(surface, ground_px)
+            plot = pygame.Rect(inset.left, inset.bottom + 8, inset.width, min(90, height // 8))
+            self.plot.draw(surface, plot, series=g.speeds)
+            drawn.append(plot)
+        drawn += self._hud(surface, ground_px)
+        self._still.drew(drawn)
 
-    def _predicted(self, surface: pygame.Surface, cam: Camera) -> None:
+    def _paint_range(self, layer: pygame.Surface, cam: Camera, ground_px: int,
+                     right: float) -> None:
+        """The still range: sky, grass, the target's band and flag, a mark every 50 m."""
+        g = self.game
+        width, height = layer.get_size()
+        w.sky(layer, SKY_TOP, SKY_BOTTOM, ground_px)
+        pygame.draw.rect(layer, GRASS, (0, ground_px, width, height - ground_px))
+        x0, _ = cam.to_screen(g.target_m - TARGET_RADIUS_M, 0.0)
+        x1, _ = cam.to_screen(g.target_m + TARGET_RADIUS_M, 0.0)
+        pygame.draw.rect(layer, (90, 180, 90), (x0, ground_px, x1 - x0, 6))
+        fx, fy = cam.to_screen(g.target_m, 0.0)
+        pygame.draw.line(layer, (230, 230, 230), (fx, fy), (fx, fy - 45), 3)
+        pygame.draw.polygon(layer, TARGET, [(fx, fy - 45), (fx + 24, fy - 38), (fx, fy - 31)])
+        for mark in range(50, int(right) + 1, 50):
+            mx, my = cam.to_screen(float(mark), 0.0)
+            pygame.draw.line(layer, GRASS_DARK, (mx, my), (mx, my + 10), 2)
+            w.text(layer, f"{mark} m", (mx, my + 12), 14, anchor="midtop")
+
+    def _predicted(self, surface: pygame.Surface, cam: Camera) -> pygame.Rect | None:
         """The path a shot fired now would fly, dotted (computed by the physics layer once per
         change of the aim, the model or the wind)."""
         g = self.game
@@ -120,30 +135,34 @@ class ProjectileView(View):
             self._path = (key, path)
         path = self._path[1]
         if path is None:
-            return
-        for sx, sy in cam.project(path[::2, 0], path[::2, 2]):
-            pygame.draw.circle(surface, (250, 250, 210), (sx, sy), w.px(2))
+            return None
+        dots = [pygame.draw.circle(surface, (250, 250, 210), (sx, sy), w.px(2))
+                for sx, sy in cam.project(path[::2, 0], path[::2, 2])]
+        return dots[0].unionall(dots[1:]) if dots else None
 
-    def _force_arrows(self, surface: pygame.Surface, at: tuple[float, float]) -> None:
+    def _force_arrows(self, surface: pygame.Surface, at: tuple[float, float],
+                      ) -> list[pygame.Rect | None]:
         """Velocity and the forces on the ball (gravity, drag, Magnus), as arrows from it,
         and the live readouts beside them."""
         g = self.game
         forces = g.forces()
         q = g._ball
         if forces is None or q is None:
-            return
+            return []
         k = w.px(160)  # px per newton (the ball weighs 0.45 N)
         vx, vz = float(q[0]), float(q[4])
         kv = w.px(250) / 100  # px per m/s
-        w.arrow(surface, at, (at[0] + vx * kv, at[1] - vz * kv), w.WHITE, 2, 8)
+        drawn = [w.arrow(surface, at, (at[0] + vx * kv, at[1] - vz * kv), w.WHITE, 2, 8)]
         if g.level >= 3 and g.wind_mps:  # the air the ball flies through, moving
-            w.arrow(surface, (at[0], at[1] + w.px(14)),
-                    (at[0] + g.wind_mps * kv, at[1] + w.px(14)), FORCE_COLORS["wind"], 2, 7)
+            drawn.append(w.arrow(surface, (at[0], at[1] + w.px(14)),
+                                 (at[0] + g.wind_mps * kv, at[1] + w.px(14)),
+                                 FORCE_COLORS["wind"], 2, 7))
         for name, (fx, _, fz) in forces.items():
             end = (at[0] + fx * k, at[1] - fz * k)
-            w.arrow(surface, at, end, FORCE_COLORS[name], 3, 9)
+            drawn.append(w.arrow(surface, at, end, FORCE_COLORS[name], 3, 9))
+        return drawn
 
-    def _trails(self, surface: pygame.Surface, cam: Camera) -> None:
+    def _trails(self, surface: pygame.Surface, cam: Camera) -> pygame.Rect | None:
         """This target's shots, each in its model's colour with its model and carry at its
         landing, so the models can be compared; the ball in the air in white."""
         def color(tag: object) -> w.Color:
@@ -151,7 +170,7 @@ class ProjectileView(View):
 
         def label(trail: FloatArray, tag: object) -> tuple[str, int]:
             return f"model {tag}: {float(trail[-1, 0]):.0f} m", len(trail) - 1
-        w.draw_trails(surface, cam, self.game.flight, ghost_color=color, label=label)
+        return w.draw_trails(surface, cam, self.game.flight, ghost_color=color, label=label)
 
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
                ball: tuple[float, float, float] | None, right: float) -> None:
@@ -179,7 +198,8 @@ class ProjectileView(View):
             pygame.draw.circle(surface, BALL, (bx, by), 4)
         w.text(surface, "top view (x-y)", (rect.left + 6, rect.top + 4), 14)
 
-    def _hud(self, surface: pygame.Surface, ground_px: int) -> None:
+    def _hud(self, surface: pygame.Surface, ground_px: int) -> list[pygame.Rect | None]:
+        """The panels, the launch-speed meter, the wind and the hint; what they cover."""
         g = self.game
         lines = [
             f"model {g.level}: {MODEL_NAMES[g.level]}   (keys 1-4)",
@@ -200,6 +220,7 @@ class ProjectileView(View):
                          f" {1000 * g.setting('ball_diameter_m', float):.1f} mm, Cd"
                          f" {g.setting('cd', float):.2f}; air {g.air_density:.3f} kg/m^3 ({air})")
         rect = w.panel(surface, lines, (12, 12), title=ProjectileRange.title)
+        drawn: list[pygame.Rect | None] = [rect]
         ball = g._ball
         if ball is not None:  # live readouts, PhET style
             speed = math.sqrt(float(ball[0]) ** 2 + float(ball[2]) ** 2 + float(ball[4]) ** 2)
@@ -211,6 +232,7 @@ class ProjectileView(View):
             forces = g.forces() if g.show_forces else None
             panel = w.panel(surface, lines + [""] * len(forces or {}), (12, rect.bottom + 8),
                             15, title="ball now")
+            drawn.append(panel)  # the forces' lines are inside it
             y = panel.top + 5 + font(w.text_px(15)).get_linesize() * (len(lines) + 1)
             for name, (fx, fy, fz) in (forces or {}).items():  # each in its arrow's colour
                 w.text(surface, f"{name} {math.sqrt(fx * fx + fy * fy + fz * fz):.3f} N",
@@ -224,20 +246,24 @@ class ProjectileView(View):
                 f"apex {shot.apex_m:.1f} m",
                 f"landing {shot.miss_m:.1f} m from the flag",
             ]
-            w.panel(surface, rows, (12, ground_px + 8), 16, title="last shot")
+            drawn.append(w.panel(surface, rows, (12, ground_px + 8), 16, title="last shot"))
         width = surface.get_width()
         height = surface.get_height()
         meter = pygame.Rect(width - 232, max(height - 44, ground_px + 30), 220, 16)
         fraction = (g.speed_mps - SPEED_RANGE[0]) / (SPEED_RANGE[1] - SPEED_RANGE[0])
-        w.power_meter(surface, meter, fraction, f"launch speed {g.speed_mps:.1f} m/s")
+        drawn.append(w.power_meter(surface, meter, fraction,
+                                   f"launch speed {g.speed_mps:.1f} m/s"))
         if g.level >= 3:
             cx, cy = meter.left - 80, meter.centery - 8
             wind_px = 6.0 * g.wind_mps
-            w.arrow(surface, (cx - wind_px / 2, cy), (cx + wind_px / 2, cy), (230, 240, 255), 4)
-            w.text(surface, f"wind {g.wind_mps:+.1f} m/s", (cx, cy + 10), 15, anchor="midtop")
-        w.text(surface, "drag from the launcher to aim, release to fire; drag elsewhere to pan,"
-               " wheel to zoom, right-drag to measure",
-               (width - 100, height - 4), 14, anchor="bottomright")
+            drawn.append(w.arrow(surface, (cx - wind_px / 2, cy), (cx + wind_px / 2, cy),
+                                 (230, 240, 255), 4))
+            drawn.append(w.text(surface, f"wind {g.wind_mps:+.1f} m/s", (cx, cy + 10), 15,
+                                anchor="midtop"))
+        drawn.append(w.text(surface, "drag from the launcher to aim, release to fire; drag"
+                            " elsewhere to pan, wheel to zoom, right-drag to measure",
+                            (width - 100, height - 4), 14, anchor="bottomright"))
+        return drawn
 
     # --- mouse -------------------------------------------------------------------
     def mouse_commands(self, event: pygame.event.Event,
