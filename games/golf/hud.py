@@ -28,11 +28,11 @@ class GolfHud:
     def __init__(self, game: Golf) -> None:
         self.game = game
 
-    def draw(self, surface: pygame.Surface) -> None:
-        self._hud(surface)
-        self._meter(surface)
+    def draw(self, surface: pygame.Surface) -> list[pygame.Rect | None]:
+        """The panels and the swing meter; what they cover."""
+        return [*self._hud(surface), self._meter(surface)]
 
-    def _hud(self, surface: pygame.Surface) -> None:
+    def _hud(self, surface: pygame.Surface) -> list[pygame.Rect | None]:
         g, hole = self.game, self.game.hole
         club = "Putter" if g.club == "putter" else golf.club(g.club).name
         lines = [
@@ -54,8 +54,8 @@ class GolfHud:
         shot = g.last_shot
         if g.range:
             if shot is not None and shot.total_m is not None and not shot.putt:
-                self._trackman(surface, shot, rect.bottom + 8)
-            return
+                return [rect, self._trackman(surface, shot, rect.bottom + 8)]
+            return [rect]
         if shot and shot.total_m is not None and g.strokes > 0:  # this hole's last shot only
             rows = [f"{shot.club}: ball speed {shot.ball_speed_mps:.1f} m/s"]
             if shot.launch_angle_deg is not None and shot.spin_rpm is not None:
@@ -64,9 +64,10 @@ class GolfHud:
             if shot.accuracy is not None:
                 rows.append(_strike(shot.accuracy))
             rows.append(f"total {shot.total_m:.1f} m")
-            w.panel(surface, rows, (10, rect.bottom + 8), 16, title="last shot")
+            return [rect, w.panel(surface, rows, (10, rect.bottom + 8), 16, title="last shot")]
+        return [rect]
 
-    def _trackman(self, surface: pygame.Surface, shot: Shot, top: int) -> None:
+    def _trackman(self, surface: pygame.Surface, shot: Shot, top: int) -> pygame.Rect:
         """The range's launch-monitor card: the shot's numbers beside the tour average."""
         key = golf.club_key(shot.club)
         tour = golf_real.TOUR.get(key)
@@ -90,7 +91,7 @@ class GolfHud:
         row("carry (yd)", shot.carry_m, yd, ".0f", "carry_yd")
         row("total (yd)", shot.total_m, yd, ".0f", None)
         title = f"{shot.club}" + ("" if tour else " (no tour average)")
-        w.table(surface, rows, (10, top), 15, title=title, anchor="topleft")
+        return w.table(surface, rows, (10, top), 15, title=title, anchor="topleft")
 
     def _wind_line(self) -> str:
         """The wind as the player feels it on this shot: along the aim, and across it."""
@@ -112,7 +113,7 @@ class GolfHud:
         g = self.game
         return sum(g.scores) - sum(h.par for h in g.course.holes[:len(g.scores)])
 
-    def _meter(self, surface: pygame.Surface) -> None:
+    def _meter(self, surface: pygame.Surface) -> pygame.Rect:
         """The swing meter: power from 0 to 1 on the right of the sweet spot, accuracy around it."""
         g = self.game
         width, height = surface.get_size()
@@ -142,9 +143,10 @@ class GolfHud:
         top_speed = PUTT_MAX_SPEED if g.club == "putter" else full_speed(g.club, g.physics)
         label = f"power {100 * (g.meter if g.phase == 'power' else g.power):.0f} % of " \
                 f"{top_speed:.0f} m/s   {hint}"
-        w.text(surface, label, (bar.centerx, bar.top - 6), 16, anchor="midbottom")
+        return bar.inflate(0, 8).union(w.text(surface, label, (bar.centerx, bar.top - 6), 16,
+                                              anchor="midbottom"))
 
-    def scorecard(self, surface: pygame.Surface) -> None:
+    def scorecard(self, surface: pygame.Surface) -> pygame.Rect:
         g = self.game
         rows = [("hole", "par   score")]
         for i, hole in enumerate(g.course.holes):
@@ -154,5 +156,5 @@ class GolfHud:
         rows.append(("", ""))
         rows.append(("", g.message))
         rows.append(("", self._after_hole() if g.phase == "holed" else "R: play again"))
-        w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2), 20,
-                title="Scorecard")
+        return w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2), 20,
+                       title="Scorecard")

@@ -4,6 +4,7 @@ hole, a top view of the green for putting, the swing meter, the HUD and the scor
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Hashable
 
 import numpy as np
 import pygame
@@ -64,6 +65,9 @@ class GolfView(View):
         self._map: tuple[tuple[int, tuple[int, int]], pygame.Surface, Camera] | None = None
         self._profile_cache: tuple[Hole, FloatArray] | None = None
         self._runs: tuple[int, list[tuple[float, float, str]]] | None = None
+        self._still = self.retained()
+        """the side view's ground and sky (or the green's) while the framing holds (aiming):
+        each frame then draws only the shots, the aim, the ball, the inset and the HUD"""
 
     # --- helpers -------------------------------------------------------------------------
     def _ground_runs(self, hole: Hole) -> list[tuple[float, float, str]]:
@@ -93,16 +97,25 @@ class GolfView(View):
         g = self.game
         width, height = surface.get_size()
         ball = g.ball_position(alpha)
-        if self._on_green_view():
-            self._green(surface, ball)
-        else:
-            self._side(surface, ball)
+        drawn = self._green(surface, ball) if self._on_green_view() else self._side(surface, ball)
         inset = pygame.Rect(width - min(380, width // 3) - 10, 10, min(380, width // 3),
                             min(150, height // 4))
-        self._inset(surface, inset, ball)
-        self.hud.draw(surface)
+        drawn.append(self._inset(surface, inset, ball))
+        drawn += self.hud.draw(surface)
         if g.phase in ("holed", "done"):
-            self.hud.scorecard(surface)
+            drawn.append(self.hud.scorecard(surface))
+        self._still.drew(drawn)
+
+    def _scene(self, surface: pygame.Surface, key: Hashable, still: bool,
+               paint: Callable[[pygame.Surface], None]) -> None:
+        """The view's ground: from the still layer (only where something moved last frame)
+        while ``still`` (the framing holds, as while aiming), else painted straight on the
+        frame (a moving camera would repaint the layer every frame, and blit it too)."""
+        if still:
+            self._still.begin(surface, key, paint)
+        else:
+            self._still.invalidate()
+            paint(surface)
 
     def banner_visible(self) -> bool:
         return self.game.phase not in ("holed", "done")  # the scorecard says it
@@ -138,13 +151,35 @@ class GolfView(View):
         self.side = cam = self.look.apply(cam)  # the player's own look, on a copy
         return cam
 
-    def _side(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
+    def _side(self, surface: pygame.Surface, ball: tuple[float, float, float],
+              ) -> list[pygame.Rect | None]:
+        """The side view: its ground and sky (:meth:`_paint_side`), then the shots, the
+        practice path, the tape, the ball and the aim; what those cover."""
         g, hole = self.game, self.game.hole
-        width, height = surface.get_size()
         cam = self._side_camera(surface, ball)
-        scale = cam.scale
-        # sky down to the lowest ground on screen; soil below the profile; then a strip along
-        # it coloured by the kind of ground
+        aiming = g.phase in ("aim", "power", "accuracy")
+        self._scene(surface, ("side", surface.get_size(), w.px(100), cam.scale, cam.center,
+                              id(hole)), aiming, lambda layer: self._paint_side(layer, cam))
+        # this hole's earlier shots as ghosts, the current one bright
+        drawn = [self._shots(surface, cam)]
+        if aiming:
+            drawn.append(self._practice(surface, cam))
+        drawn.append(w.tape(surface, cam, self.look.tape))
+        bx, bz = cam.to_screen(ball[0], ball[2])
+        r = w.px(4)
+        drawn.append(pygame.draw.circle(surface, (250, 250, 250), (bx, bz - r + 1), r))
+        if aiming and g.club != "putter":
+            loft = math.radians(golf.club(g.club).loft_deg)
+            length = 60
+            drawn.append(w.arrow(surface, (bx, bz - 3), (bx + length * math.cos(loft) * math.cos(
+                math.radians(g.aim_deg)), bz - 3 - length * math.sin(loft)), width=2, head=8))
+        return drawn
+
+    def _paint_side(self, surface: pygame.Surface, cam: Camera) -> None:
+        """Sky down to the lowest ground on screen; soil below the profile; a strip along it
+        coloured by the kind of ground; the flag."""
+        hole = self.game.hole
+        width, height = surface.get_size()
         profile = self._profile(hole)
         pts = cam.project(profile[:, 0], profile[:, 1])
         w.sky(surface, SKY_TOP, SKY_BOTTOM, round(max(cam.to_screen(0.0, min(
@@ -152,7 +187,7 @@ class GolfView(View):
             *(z for x, z in hole.profile if cam.world_left <= x <= cam.world_right)))[1], 0)) + 1)
         pygame.draw.polygon(surface, SOIL, [(0, height), (0, pts[0][1]), *pts,
                                             (width, pts[-1][1]), (width, height)])
-        stripe = max(6, round(0.6 * scale))
+        stripe = max(6, round(0.6 * cam.scale))
         left, right = cam.world_left, cam.world_right
         for x0, x1, name in self._ground_runs(hole):
             if x1 < left or x0 > right:
@@ -167,21 +202,8 @@ class GolfView(View):
         pygame.draw.line(surface, (235, 235, 235), (px, pz), (px, pz - pole), 2)
         pygame.draw.polygon(surface, FLAG, [(px, pz - pole), (px + flag, pz - pole + flag * 0.27),
                                             (px, pz - pole + flag * 0.55)])
-        # this hole's earlier shots as ghosts, the current one bright
-        self._shots(surface, cam)
-        if g.phase in ("aim", "power", "accuracy"):
-            self._practice(surface, cam)
-        w.tape(surface, cam, self.look.tape)
-        bx, bz = cam.to_screen(ball[0], ball[2])
-        r = w.px(4)
-        pygame.draw.circle(surface, (250, 250, 250), (bx, bz - r + 1), r)
-        if g.phase in ("aim", "power", "accuracy") and g.club != "putter":
-            loft = math.radians(golf.club(g.club).loft_deg)
-            length = 60
-            w.arrow(surface, (bx, bz - 3), (bx + length * math.cos(loft) * math.cos(
-                math.radians(g.aim_deg)), bz - 3 - length * math.sin(loft)), width=2, head=8)
 
-    def _shots(self, surface: pygame.Surface, cam: Camera) -> None:
+    def _shots(self, surface: pygame.Surface, cam: Camera) -> pygame.Rect | None:
         """This hole's shots, each in its club's colour, labelled at its first bounce with
         the club, its carry and its apex (so clubs and swings can be compared); the shot in
         play in white."""
@@ -196,10 +218,10 @@ class GolfView(View):
             reach = np.hypot(trail[:, 0] - trail[0, 0], trail[:, 1] - trail[0, 1])
             k = min(int(np.searchsorted(reach, shot.carry_m)), len(trail) - 1)
             return f"{shot.club}: {shot.carry_m:.0f} m, apex {shot.apex_m or 0:.0f} m", k
-        w.draw_trails(surface, cam, self.game.flight, ghost_color=color, label=label,
-                      label_size=14, stack=4)
+        return w.draw_trails(surface, cam, self.game.flight, ghost_color=color, label=label,
+                             label_size=14, stack=4)
 
-    def _practice(self, surface: pygame.Surface, cam: Camera) -> None:
+    def _practice(self, surface: pygame.Surface, cam: Camera) -> pygame.Rect | None:
         """Practice mode: the full, pure swing's flight with the club in hand, dotted."""
         g = self.game
         key = (g.club, g.lie, g.wind, round(g.aim_deg, 1), tuple(g.ball.tolist()))
@@ -207,9 +229,10 @@ class GolfView(View):
             self._practice_path = (key, g.practice_path())
         path = self._practice_path[1]
         if path is None:
-            return
-        for sx, sy in cam.project(path[::3, 0], path[::3, 2]):
-            pygame.draw.circle(surface, (255, 250, 200), (sx, sy), w.px(2.5, 2))
+            return None
+        dots = [pygame.draw.circle(surface, (255, 250, 200), (sx, sy), w.px(2.5, 2))
+                for sx, sy in cam.project(path[::3, 0], path[::3, 2])]
+        return dots[0].unionall(dots[1:]) if dots else None
 
     def _profile(self, hole: Hole) -> FloatArray:
         """The hole's ground profile as an (n, 2) array, made once per hole."""
@@ -217,16 +240,51 @@ class GolfView(View):
             self._profile_cache = (hole, np.array(hole.profile, dtype=np.float64))
         return self._profile_cache[1]
 
-    def _green(self, surface: pygame.Surface, ball: tuple[float, float, float]) -> None:
-        """Top view of the green for putting: cup, ball, aim line and the slope."""
+    def _green(self, surface: pygame.Surface, ball: tuple[float, float, float],
+               ) -> list[pygame.Rect | None]:
+        """Top view of the green for putting: the green, its hazards and the cup
+        (:meth:`_paint_green`), then the ball's roll, the aim line, the ball and the slope;
+        what those cover."""
         g, hole = self.game, self.game.hole
         width, height = surface.get_size()
-        cx, cy, r = hole.green.circle or (hole.pin[0], hole.pin[1], 10.0)
         span_x = abs(ball[0] - hole.pin[0]) + 6.0
         span_y = abs(ball[1] - hole.pin[1]) + 6.0
         mid = ((ball[0] + hole.pin[0]) / 2, (ball[1] + hole.pin[1]) / 2)
         scale = min(width / (span_x * 1.6), height / (span_y * 1.6), 120.0)
         cam = Camera(surface.get_rect(), scale, mid)
+        self._scene(surface, ("green", surface.get_size(), scale, mid, id(hole)),
+                    g.phase in ("aim", "power"), lambda layer: self._paint_green(layer, cam))
+        drawn: list[pygame.Rect | None] = []
+        trail = g.flight.current_points() if g.phase == "roll" else None
+        if trail is not None and len(trail) > 1:
+            drawn.append(pygame.draw.lines(surface, (250, 250, 250), False,
+                                           cam.project(trail[:, 0], trail[:, 1]), 2))
+        bpos = cam.to_screen(ball[0], ball[1])
+        if g.phase in ("aim", "power"):
+            a = math.radians(g.aim_deg)
+            roll = golf.GROUNDS["green"].stopping_distance(
+                PUTT_MAX_SPEED * (g.meter if g.phase == "power" else 0.5))
+            end = cam.to_screen(ball[0] + roll * math.cos(a), ball[1] + roll * math.sin(a))
+            drawn.append(pygame.draw.line(surface, (250, 240, 150), bpos, end, 2))
+        drawn.append(pygame.draw.circle(surface, (250, 250, 250), bpos,
+                                        max(golf.BALL_RADIUS * scale, 4)))
+        gx, gy = hole.slope_at(ball[0], ball[1])
+        slope = math.hypot(gx, gy)
+        if slope > 0:
+            sx, sy = 60, surface.get_height() - 110
+            dx, dy = -30 * gx / slope, 30 * gy / slope  # downhill, screen y down
+            drawn.append(w.arrow(surface, (sx - dx, sy - dy), (sx + dx, sy + dy),
+                                 (240, 240, 255), 3))
+            drawn.append(w.text(surface, f"downhill {100 * slope:.1f} %", (sx, sy + 36), 16,
+                                anchor="midtop"))
+        drawn.append(w.text(surface, f"putt: {g.distance_to_pin:.1f} m to the cup",
+                            (width // 2, 12), 22, w.WHITE, "midtop", True))
+        return drawn
+
+    def _paint_green(self, surface: pygame.Surface, cam: Camera) -> None:
+        """The rough, the fringe and the green, its bunkers and water, the cup and flag."""
+        hole, scale = self.game.hole, cam.scale
+        cx, cy, r = hole.green.circle or (hole.pin[0], hole.pin[1], 10.0)
         # rough, the fringe, the green: each drawn only if the next does not cover the window
         center = cam.to_screen(cx, cy)
         rings = [("rough", math.inf), ("fairway", (r + 2.0) * scale), ("green", r * scale)]
@@ -245,27 +303,6 @@ class GolfView(View):
         pygame.draw.line(surface, (235, 235, 235), cup, (cup[0], cup[1] - 40), 2)
         pygame.draw.polygon(surface, FLAG, [(cup[0], cup[1] - 40), (cup[0] + 18, cup[1] - 35),
                                             (cup[0], cup[1] - 30)])
-        trail = g.flight.current_points() if g.phase == "roll" else None
-        if trail is not None and len(trail) > 1:
-            pygame.draw.lines(surface, (250, 250, 250), False,
-                              cam.project(trail[:, 0], trail[:, 1]), 2)
-        bpos = cam.to_screen(ball[0], ball[1])
-        if g.phase in ("aim", "power"):
-            a = math.radians(g.aim_deg)
-            roll = golf.GROUNDS["green"].stopping_distance(
-                PUTT_MAX_SPEED * (g.meter if g.phase == "power" else 0.5))
-            end = cam.to_screen(ball[0] + roll * math.cos(a), ball[1] + roll * math.sin(a))
-            pygame.draw.line(surface, (250, 240, 150), bpos, end, 2)
-        pygame.draw.circle(surface, (250, 250, 250), bpos, max(golf.BALL_RADIUS * scale, 4))
-        gx, gy = hole.slope_at(ball[0], ball[1])
-        slope = math.hypot(gx, gy)
-        if slope > 0:
-            sx, sy = 60, surface.get_height() - 110
-            dx, dy = -30 * gx / slope, 30 * gy / slope  # downhill, screen y down
-            w.arrow(surface, (sx - dx, sy - dy), (sx + dx, sy + dy), (240, 240, 255), 3)
-            w.text(surface, f"downhill {100 * slope:.1f} %", (sx, sy + 36), 16, anchor="midtop")
-        w.text(surface, f"putt: {g.distance_to_pin:.1f} m to the cup",
-               (width // 2, 12), 22, w.WHITE, "midtop", True)
 
     def _inset_map(self, hole: Hole, size: tuple[int, int]) -> tuple[pygame.Surface, Camera]:
         """The still part of the top view (fairway, hazards, green), drawn once per hole."""
@@ -291,8 +328,9 @@ class GolfView(View):
         return self._map[1], self._map[2]
 
     def _inset(self, surface: pygame.Surface, rect: pygame.Rect,
-               ball: tuple[float, float, float]) -> None:
-        """Top view of the whole hole: fairway, hazards, green, the shots and the ball."""
+               ball: tuple[float, float, float]) -> pygame.Rect:
+        """Top view of the whole hole: fairway, hazards, green, the shots and the ball; the
+        rectangle it covers."""
         g, hole = self.game, self.game.hole
         box, fit = self._inset_map(hole, rect.size)
         surface.blit(box, rect)
@@ -321,7 +359,8 @@ class GolfView(View):
             w.text(surface, f"{size:.1f} m/s", (cx + 18, cy - 6), 13)
         surface.set_clip(clip)
         pygame.draw.rect(surface, w.WHITE, rect, 1)
-        w.text(surface, "top view: click to aim", (rect.left + 4, rect.bottom + 2), 14)
+        return rect.union(w.text(surface, "top view: click to aim",
+                                 (rect.left + 4, rect.bottom + 2), 14))
 
     # --- mouse ---------------------------------------------------------------------------
     def mouse_commands(self, event: pygame.event.Event,
