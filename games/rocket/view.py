@@ -45,22 +45,45 @@ class RocketView(View):
         super().__init__(game)
         self.alt_plot = w.LinePlot("altitude", "km", capacity=PLOT_POINTS)
         self.speed_plot = w.LinePlot("speed", "m/s", capacity=PLOT_POINTS)
+        self._still = self.retained()
+        """the build card, and the last frame of a flight that has ended: screens that only
+        change when a key is pressed (the flight itself moves all over each tick: the camera
+        turns with the rocket and zooms with its altitude, and the sky darkens)"""
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g = self.game
         if g.phase == "build" or g.sim is None:
-            surface.fill((14, 18, 30))
-            self._build(surface)
-            return
-        here = g.sim.flight.samples[-1]
-        surface.fill(sky_color(here.altitude_m))
+            rows = self._build_rows()
+            self._still.begin(surface, ("build", surface.get_size(), w.px(100), tuple(rows)),
+                              lambda layer: self._build(layer, rows))
+        elif g.phase == "done":
+            sim, last = g.sim, g.sim.flight.samples[-1]
+            self._still.begin(surface, ("done", surface.get_size(), w.px(100), id(sim),
+                                        len(sim.flight.samples), last.t, last.altitude_m,
+                                        last.downrange_m, last.speed_mps, g.result),
+                              self._flight)
+        else:
+            self._still.invalidate()
+            self._flight(surface)
+
+    def _flight(self, surface: pygame.Surface) -> None:
+        """The sky at the rocket's altitude, the scene, the HUD, the summary once it is done."""
+        g = self.game
+        assert g.sim is not None
+        surface.fill(sky_color(g.sim.flight.samples[-1].altitude_m))
         self._scene(surface)
         self._hud(surface)
         if g.phase == "done":
             self._summary(surface)
 
     # --- the build card ---------------------------------------------------------------
-    def _build(self, surface: pygame.Surface) -> None:
+    def _build(self, surface: pygame.Surface, rows: list[tuple[str, str]]) -> None:
+        surface.fill((14, 18, 30))
+        w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2), 18,
+                title=f"Build: {self.game.mission.name}")
+
+    def _build_rows(self) -> list[tuple[str, str]]:
+        """What the build card shows: the mission, the vehicle, its numbers, the keys."""
         g = self.game
         m = g.mission
         n = g.build_numbers()
@@ -88,8 +111,7 @@ class RocketView(View):
             rows.append(("ideal delta-v", f"{n['delta_v_mps']:,.0f} m/s (the rocket"
                          " equation, vacuum Isp)"))
         rows.append(("", "Space: launch    F1: help"))
-        w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2), 18,
-                title=f"Build: {m.name}")
+        return rows
 
     # --- the flight ------------------------------------------------------------------------
     def _scene(self, surface: pygame.Surface) -> None:
