@@ -84,9 +84,10 @@ class Coach:
             self.job = None
 
     # --- the panel (drawn by the view while the coach is open) -------------------------
-    def draw(self, surface: pygame.Surface, g: FreeThrow, column_width: int) -> None:
+    def draw(self, surface: pygame.Surface, g: FreeThrow, column_width: int) -> pygame.Rect:
         """The coach's column on the right: the map with the aim and the shots from this
-        spot, the speed window at this angle, the last shot's numbers, a shot chart."""
+        spot, the speed window at this angle, the last shot's numbers, a shot chart. The
+        column (all of it is drawn)."""
         width, height = surface.get_size()
         column = pygame.Rect(width - column_width, 0, column_width, height)
         surface.fill(w.PANEL, layout.claim(surface, column))
@@ -137,6 +138,7 @@ class Coach:
             w.text(surface, window, (box.left + 8, box.bottom - 4), 13, anchor="bottomleft")
         below = self._last_shot(surface, g, box.bottom + 8, box.right)
         self._chart(surface, g, box, below)
+        return column
 
     def _last_shot(self, surface: pygame.Surface, g: FreeThrow, top: int, right: int) -> int:
         """The last shot's numbers below ``top``; returns the y below them (``top`` if

@@ -82,37 +82,42 @@ class FreeThrowView(View):
 
     # --- drawing ------------------------------------------------------------------------
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        """The court (gym, floor, lines, stanchion, board) is a still layer per spot and
+        framing; each frame draws what moves (the shots, the ring and net, the shooter, the
+        aim, the ball, the HUD, the meter, the coach) over what it covered the frame before."""
         g = self.game
         cam = self.camera = self._camera(surface)
         court = (cam.rect.width, g.spot_index, cam.scale, cam.center)
-        surface.blit(self._still.layer(surface.get_size(), court, lambda layer: _paint_background(
-            layer, *court)), (0, 0))
-        w.draw_trails(surface, cam, g.flight, color=(250, 200, 150),
-                      ghost_color=lambda _: (120, 130, 160), ghost_width=1)
+        self._still.begin(surface, (surface.get_size(), w.px(100), court),
+                          lambda layer: _paint_background(layer, *court))
+        drawn = [w.draw_trails(surface, cam, g.flight, color=(250, 200, 150),
+                               ghost_color=lambda _: (120, 130, 160), ghost_width=1)]
         ball = g.ball_position(alpha)
-        self._ring(surface, cam, front=False)
-        self._net(surface, cam, ball)
-        self._shooter(surface, cam)
+        drawn.append(self._ring(surface, cam, front=False))
+        drawn.append(self._net(surface, cam, ball))
+        drawn.append(self._shooter(surface, cam))
         if g.phase in ("aim", "power"):
             if self.show_path and g.path_allowed:
-                self._path(surface, cam)
-            self._aim(surface, cam)
+                drawn.append(self._path(surface, cam))
+            drawn.append(self._aim(surface, cam))
         if ball is not None:
-            self._ball(surface, cam, ball)
+            drawn.append(self._ball(surface, cam, ball))
         elif g.phase in ("aim", "power"):
-            self._ball(surface, cam, (-g.spot.distance_m, g.release_height))
-        self._ring(surface, cam, front=True)
-        self._results(surface, self._hud(surface))
+            drawn.append(self._ball(surface, cam, (-g.spot.distance_m, g.release_height)))
+        drawn.append(self._ring(surface, cam, front=True))
+        hud = self._hud(surface)
+        drawn += [hud, self._results(surface, hud)]
         if g.phase == "power" or g.phase == "aim":
-            self._meter(surface)
+            drawn.append(self._meter(surface))
         if self.show_coach:
             if g.phase != "flight":  # a frame draws a flight or builds the map, not both
                 self.coach.step(g)
-            self.coach.draw(surface, g, self.coach_width(surface))
+            drawn.append(self.coach.draw(surface, g, self.coach_width(surface)))
         if g.phase == "done":
-            self._final(surface)
+            drawn.append(self._final(surface))
+        self._still.drew(drawn)
 
-    def _ring(self, surface: pygame.Surface, cam: Camera, front: bool) -> None:
+    def _ring(self, surface: pygame.Surface, cam: Camera, front: bool) -> pygame.Rect:
         """The ring as a flat ellipse: its far half behind the ball, its near half in front;
         the two tubes of the physics at its ends."""
         h = self.game.hoop
@@ -123,23 +128,26 @@ class FreeThrowView(View):
                            max(round(bottom - top), 2))
         thick = w.px(3)
         if front:
-            pygame.draw.arc(surface, RIM, rect, math.pi, 2 * math.pi, thick)
+            covers = pygame.draw.arc(surface, RIM, rect, math.pi, 2 * math.pi, thick)
             for cx in (h.front_rim[0], h.back_rim[0]):
                 px_, pz = cam.to_screen(cx, z)
-                pygame.draw.circle(surface, RIM, (px_, pz), max(h.tube_radius * cam.scale, 2))
-        else:
-            pygame.draw.arc(surface, (170, 60, 30), rect, 0, math.pi, thick)
-            # the bracket to the board
-            bx, bz = cam.to_screen(h.board_x, z - 0.06)
-            pygame.draw.line(surface, STEEL, cam.to_screen(h.back_rim[0], z), (bx, bz), thick)
+                covers.union_ip(pygame.draw.circle(surface, RIM, (px_, pz),
+                                                   max(h.tube_radius * cam.scale, 2)))
+            return covers
+        covers = pygame.draw.arc(surface, (170, 60, 30), rect, 0, math.pi, thick)
+        # the bracket to the board
+        bx, bz = cam.to_screen(h.board_x, z - 0.06)
+        return covers.union(pygame.draw.line(surface, STEEL, cam.to_screen(h.back_rim[0], z),
+                                             (bx, bz), thick))
 
     def _net(self, surface: pygame.Surface, cam: Camera,
-             ball: tuple[float, float] | None) -> None:
+             ball: tuple[float, float] | None) -> pygame.Rect:
         """Strands from the ring down to a narrower opening; a ball inside pushes them out
         (the swish you can see)."""
         h = self.game.hoop
         r = h.inner_radius + h.tube_radius
         top_z, bottom_z = h.rim_height, h.rim_height - NET_DEPTH
+        drawn = []
         for i in range(STRANDS):
             u = -1.0 + 2.0 * i / (STRANDS - 1)
             x_top, x_bottom = u * r, u * r * NET_BOTTOM
@@ -152,14 +160,15 @@ class FreeThrowView(View):
                 x_bottom += (0.08 * bulge) * (1 if x_bottom >= ball[0] else -1)
             pts = [cam.to_screen(x_top, top_z), cam.to_screen(x_mid, mid_z),
                    cam.to_screen(x_bottom, bottom_z)]
-            pygame.draw.lines(surface, NET, False, pts, 1)
+            drawn.append(pygame.draw.lines(surface, NET, False, pts, 1))
         for f in (0.3, 0.65):  # two rows of knots across
             z = top_z - f * NET_DEPTH
             half = r * (1 - f * (1 - NET_BOTTOM))
-            pygame.draw.line(surface, (200, 200, 200), cam.to_screen(-half, z),
-                             cam.to_screen(half, z), 1)
+            drawn.append(pygame.draw.line(surface, (200, 200, 200), cam.to_screen(-half, z),
+                                          cam.to_screen(half, z), 1))
+        return drawn[0].unionall(drawn[1:])
 
-    def _shooter(self, surface: pygame.Surface, cam: Camera) -> None:
+    def _shooter(self, surface: pygame.Surface, cam: Camera) -> pygame.Rect:
         """A shooter drawn from the setting's height: legs, body, head, arms to the ball."""
         g = self.game
         x = -g.spot.distance_m - 0.25
@@ -171,43 +180,48 @@ class FreeThrowView(View):
         neck = cam.to_screen(x, jump + 0.82 * height)
         head = cam.to_screen(x, jump + 0.92 * height)
         thick = max(3, round(0.09 * cam.scale))
-        pygame.draw.line(surface, SHORTS, (foot[0] - thick, foot[1]), hip, thick)
-        pygame.draw.line(surface, SHORTS, (foot[0] + thick, foot[1]), hip, thick)
-        pygame.draw.line(surface, SHIRT, hip, neck, round(thick * 2.2))
-        pygame.draw.circle(surface, SKIN, head, round(0.11 * cam.scale))
+        drawn = [pygame.draw.line(surface, SHORTS, (foot[0] - thick, foot[1]), hip, thick),
+                 pygame.draw.line(surface, SHORTS, (foot[0] + thick, foot[1]), hip, thick),
+                 pygame.draw.line(surface, SHIRT, hip, neck, round(thick * 2.2)),
+                 pygame.draw.circle(surface, SKIN, head, round(0.11 * cam.scale))]
         if g.phase == "flight":  # the follow-through: arm up, wrist toward the hoop
             a = math.radians(g.angle_deg)
             hand = cam.to_screen(-g.spot.distance_m + 0.1 * math.cos(a),
                                  jump + g.release_height + 0.05)
         else:
             hand = cam.to_screen(-g.spot.distance_m - 0.05, g.release_height - 0.1)
-        pygame.draw.line(surface, SKIN, neck, hand, max(2, thick // 2 + 1))
+        drawn.append(pygame.draw.line(surface, SKIN, neck, hand, max(2, thick // 2 + 1)))
+        return drawn[0].unionall(drawn[1:])
 
-    def _ball(self, surface: pygame.Surface, cam: Camera, at: tuple[float, float]) -> None:
+    def _ball(self, surface: pygame.Surface, cam: Camera, at: tuple[float, float],
+              ) -> pygame.Rect:
         r = self.game.ball_model.radius * cam.scale
         cx, cy = cam.to_screen(*at)
-        pygame.draw.circle(surface, BALL, (cx, cy), r)
+        covers = pygame.draw.circle(surface, BALL, (cx, cy), r)
         a = self.game.spin_angle
         for k in range(2):  # two seams at right angles, turning with the spin
             t = a + k * math.pi / 2
             dx, dy = math.cos(t) * r, -math.sin(t) * r
-            pygame.draw.line(surface, SEAM, (cx - dx, cy - dy), (cx + dx, cy + dy), 1)
+            covers.union_ip(pygame.draw.line(surface, SEAM, (cx - dx, cy - dy),
+                                             (cx + dx, cy + dy), 1))  # a pixel out, at times
         pygame.draw.circle(surface, SEAM, (cx, cy), r, 1)
+        return covers
 
-    def _aim(self, surface: pygame.Surface, cam: Camera) -> None:
+    def _aim(self, surface: pygame.Surface, cam: Camera) -> pygame.Rect | None:
         g = self.game
         start = cam.to_screen(-g.spot.distance_m, g.release_height)
         a = math.radians(g.angle_deg)
         length = 0.9 * cam.scale
-        w.arrow(surface, start, (start[0] + length * math.cos(a), start[1] - length * math.sin(a)),
-                w.ACCENT, w.px(3))
+        return w.arrow(surface, start, (start[0] + length * math.cos(a),
+                                        start[1] - length * math.sin(a)), w.ACCENT, w.px(3))
 
-    def _path(self, surface: pygame.Surface, cam: Camera) -> None:
+    def _path(self, surface: pygame.Surface, cam: Camera) -> pygame.Rect | None:
         path = self.game.predicted_path()
-        for sx, sy in cam.project(path[:, 0], path[:, 1])[1::1]:
-            pygame.draw.circle(surface, (250, 250, 250), (sx, sy), w.px(2))
+        dots = [pygame.draw.circle(surface, (250, 250, 250), (sx, sy), w.px(2))
+                for sx, sy in cam.project(path[:, 0], path[:, 1])[1::1]]
+        return dots[0].unionall(dots[1:]) if dots else None
 
-    def _meter(self, surface: pygame.Surface) -> None:
+    def _meter(self, surface: pygame.Surface) -> pygame.Rect:
         g = self.game
         width, height = surface.get_size()
         rect = pygame.Rect(0, 0, min(420, width // 3), w.px(22))
@@ -217,7 +231,8 @@ class FreeThrowView(View):
         label = (f"power: {g.aim_speed:.2f} m/s (Space to release)" if running else
                  f"Space: start the meter ({lo:.1f}-{hi:.1f} m/s)"
                  + ("; the line is your last release" if g.shots else ""))
-        w.power_meter(surface, rect, g.meter.value, label, marker=g.power if g.shots else None)
+        return w.power_meter(surface, rect, g.meter.value, label,
+                             marker=g.power if g.shots else None)
 
     def _hud(self, surface: pygame.Surface) -> pygame.Rect:
         g = self.game
@@ -237,8 +252,9 @@ class FreeThrowView(View):
         title = "Free throws" if g.mode == "free_throws" else "Spots challenge"
         return w.panel(surface, lines, (10, 10), 16, title=title)
 
-    def _results(self, surface: pygame.Surface, hud: pygame.Rect) -> None:
-        """A dot a shot under the HUD: gold a swish, green made, red missed, grey to come."""
+    def _results(self, surface: pygame.Surface, hud: pygame.Rect) -> pygame.Rect:
+        """A dot a shot under the HUD: gold a swish, green made, red missed, grey to come;
+        the row's rectangle."""
         g = self.game
         r = w.px(8)
         gap = 3 * r
@@ -253,8 +269,9 @@ class FreeThrowView(View):
                 color = PENDING
             pygame.draw.circle(surface, color, (x0 + i * gap, y), r)
             pygame.draw.circle(surface, w.BLACK, (x0 + i * gap, y), r, 1)
+        return pygame.Rect(x0 - r, y - r, (total - 1) * gap + 2 * r + 1, 2 * r + 1)
 
-    def _final(self, surface: pygame.Surface) -> None:
+    def _final(self, surface: pygame.Surface) -> pygame.Rect:
         g = self.game
         n = len(g.shots)
         rows = [("made", f"{g.made} of {n} ({100.0 * g.made / max(n, 1):.0f} %)"),
@@ -263,8 +280,8 @@ class FreeThrowView(View):
         if g.mode == "spots":
             rows.append(("points", str(g.points)))
         rows.append(("", "R: play again   Esc: back"))
-        w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2), 20,
-                title="Free throws" if g.mode == "free_throws" else "Spots challenge")
+        return w.table(surface, rows, (surface.get_width() // 2, surface.get_height() // 2),
+                       20, title="Free throws" if g.mode == "free_throws" else "Spots challenge")
 
     # --- the mouse -----------------------------------------------------------------------
     def mouse_commands(self, event: pygame.event.Event,

@@ -131,9 +131,11 @@ class GolfHud:
             fill = pygame.Rect(at(0.0), bar.top + 4, at(g.power if g.phase != "power" else
                                                          g.meter) - at(0.0), bar.height - 8)
             pygame.draw.rect(surface, (240, 170, 60), fill)
+        covers = bar.inflate(0, 8)
         if g.phase in ("power", "accuracy"):
             x = at(g.meter)
-            pygame.draw.line(surface, w.WHITE, (x, bar.top - 4), (x, bar.bottom + 4), 3)
+            covers.union_ip(pygame.draw.line(surface, w.WHITE, (x, bar.top - 4),
+                                             (x, bar.bottom + 4), 3))
         pygame.draw.rect(surface, w.WHITE, bar, 1, border_radius=5)
         hint = {"aim": "Space: start the swing", "power": "Space: set the power",
                 "accuracy": "Space: hit at the green mark", "flight": "", "roll": "",
@@ -143,8 +145,8 @@ class GolfHud:
         top_speed = PUTT_MAX_SPEED if g.club == "putter" else full_speed(g.club, g.physics)
         label = f"power {100 * (g.meter if g.phase == 'power' else g.power):.0f} % of " \
                 f"{top_speed:.0f} m/s   {hint}"
-        return bar.inflate(0, 8).union(w.text(surface, label, (bar.centerx, bar.top - 6), 16,
-                                              anchor="midbottom"))
+        return covers.union(w.text(surface, label, (bar.centerx, bar.top - 6), 16,
+                                   anchor="midbottom"))
 
     def scorecard(self, surface: pygame.Surface) -> pygame.Rect:
         g = self.game
