@@ -89,13 +89,28 @@ def panel_size(lines: Sequence[str], size: int = 17, title: str | None = None) -
 
 
 def panel(surface: pygame.Surface, lines: Sequence[str], pos: tuple[int, int], size: int = 17,
-          title: str | None = None, alpha: int = 190) -> pygame.Rect:
+          title: str | None = None, alpha: int = 190, live: bool = False) -> pygame.Rect:
     """A translucent box of text lines (units belong in the lines) at ``pos`` (top-left).
 
-    The box and its text are drawn once per content (cached) and blitted whole.
+    The box and its text are drawn once per content (cached) and blitted whole; a ``live``
+    panel, whose numbers change every frame (a flight's readouts), is drawn straight on the
+    surface instead: the box, then each line from the render cache (a box made anew each
+    frame would cost more than it saves).
     """
-    image = _panel_image(tuple(lines), text_px(size), title, alpha)
-    return layout.claim(surface, surface.blit(image, pos))
+    if not live:
+        image = _panel_image(tuple(lines), text_px(size), title, alpha)
+        return layout.claim(surface, surface.blit(image, pos))
+    px_size = text_px(size)
+    rows = ([title] if title else []) + list(lines)
+    images = [rendered(row, px_size, ACCENT if title and i == 0 else WHITE, bool(title) and i == 0)
+              for i, row in enumerate(rows)]
+    f = font(px_size)
+    line_h = f.get_linesize()
+    width = max((f.size(r)[0] for r in rows), default=0) + 16
+    box = layout.claim(surface, surface.blit(shade((width, line_h * len(rows) + 10), alpha), pos))
+    for i, image in enumerate(images):
+        surface.blit(image, (box.left + 8, box.top + 5 + i * line_h))
+    return box
 
 
 @lru_cache(maxsize=128)

@@ -205,7 +205,7 @@ class RocketView(View):
         if g.mission_key == "landing":
             up = (sim.s.vx * sim.s.x + sim.s.vy * sim.s.y) / r
             lines.append(f"vertical speed {up:.1f} m/s (touch down below {LANDING_SPEED:g})")
-        rect = w.panel(surface, lines, (10, 10), 15)
+        rect = w.panel(surface, lines, (10, 10), 15, live=True)
         # propellant per stage
         y = rect.bottom + 8
         for i, st in enumerate(sim.stages):
