@@ -46,9 +46,11 @@ not in the book's code, whose boat has no forces). Each part, and where it comes
 * Every law is smooth to its second derivative (the steps are quintic, the caps rounded), so
   RK4 keeps its fourth order through the hump (a property test measures it).
 * In 2-D: steady turns (:func:`turn_radius`, :func:`yaw_rate`, :func:`turn_drag`), heel
-  ignored; the boat on the water (:class:`Motion`: the surge by RK4, the yaw rate lagging
-  toward the turn's v/R, a sideways knock dying away) and its attitude
-  (:func:`running_trim`, :func:`plane_state`).
+  ignored; the drive's turned thrust, which steers the boat at low and zero speed as an
+  outboard or sterndrive does (:func:`drive_yaw_rate`); the boat on the water
+  (:class:`Motion`: the surge by RK4, the yaw rate lagging toward the turn's v/R or the
+  drive's, a sideways knock dying away) and its attitude (:func:`running_trim`,
+  :func:`plane_state`).
 
 ``top_speed_kmh`` is where a run from rest settles (:func:`top_speed`), and
 :func:`speed_at_rpm` the steady speed at an rpm, a boat test's table; both are checked against
@@ -971,6 +973,52 @@ def turn_drag(boat: Boat, v: float, rudder_deg: float) -> float:
     return boat.mass * v * v / radius * math.tan(drift)
 
 
+DRIVE_ARM = 0.45
+"""the drive's lever about the centre of gravity, as a fraction of the length (the drive is
+at the transom; a runabout's centre of gravity is a little aft of amidships; chosen)"""
+PROP_WALK = 0.005
+"""the side force of a right-handed screw's "prop walk", as a fraction of its thrust, at
+rest: its blades bite harder at the bottom of their arc, in the denser, slower water near
+the hull, and walk the stern to starboard going ahead (to port astern). It fades with the
+speed as the inflow evens out (PROP_WALK_SPEED). A few per cent is what boat handlers
+quote; 0.5 % chosen, enough to turn a bow that bears dead on a buoy off it"""
+PROP_WALK_SPEED = 1.5
+"""m/s at which the walk has fallen to half (it goes as ``1/(1 + (u/PROP_WALK_SPEED)^2)``)"""
+TURN_CD = 1.0
+"""the drag coefficient of the hull's lateral plane moving broadside, for a hull turning on
+the spot (a flat plate broadside has about 1.2; a hull's rounded bilges less; chosen)"""
+
+
+def drive_yaw_rate(boat: Boat, u: float, push: float, rudder_deg: float) -> float:
+    """rad/s of yaw the drive's turned thrust holds (positive: to port). The drive turned
+    ``rudder_deg`` turns its thrust ``push`` (N, negative astern) with it, and its side force
+    ``push*sin(rudder)``, at ``DRIVE_ARM*L`` behind the centre of gravity, is a yaw moment
+    ``M`` even at rest. The water resists the turn: a hull of draft d turning at r on the spot
+    meets a cross flow ``r*x`` at x from its middle, whose drag moment integrates to
+    ``k*r*|r|`` with ``k = rho*TURN_CD*d*L^4/64``; under way at u the cross flow is also a
+    lift on the lateral plane, ``c*|u|*r`` with ``c = rho*SIDE_FORCE_SLOPE*d*L^3/24`` (a
+    strip's lift ``0.5*rho*u^2*a*(r*x/u)*d*dx`` times its arm x). The steady rate balances
+    them, ``k*r^2 + c*|u|*r = |M|``: about 1 rad/s at full throttle at rest for a runabout, a
+    few hundredths at planing speed, where the hull's own turn (:func:`yaw_rate`) leads.
+
+    The screw's walk (PROP_WALK) adds to the side force, ``push*PROP_WALK/(1 + (u/
+    PROP_WALK_SPEED)^2)`` walking the stern to starboard going ahead: so a boat held at
+    rest under full throttle with the helm centred yaws to port at about 0.17 rad/s, at
+    1 m/s at a tenth of that, and under way not at all (a run from rest at full throttle
+    turns by about half a degree)."""
+    delta = math.radians(rudder_deg)
+    walk = PROP_WALK / (1.0 + (u / PROP_WALK_SPEED) ** 2)
+    side = push * (math.sin(delta) + walk)
+    moment = abs(side) * DRIVE_ARM * boat.length
+    if moment == 0.0:
+        return 0.0
+    d, length = boat.draft, boat.length
+    k = RHO_WATER * TURN_CD * d * length**4 / 64.0
+    c = RHO_WATER * SIDE_FORCE_SLOPE * d * length**3 / 24.0 * abs(u)
+    rate = 2.0 * moment / (c + math.sqrt(c * c + 4.0 * k * moment))  # the positive root
+    return math.copysign(rate, side)
+
+
 # --- the boat on the water: 2-D motion, the attitude -------------------------------------------
 
 YAW_LAG = 0.4
@@ -1041,12 +1089,19 @@ class Motion:
 
     def step(self, boat: Boat, throttle: float, rudder_deg: float, dt: float) -> None:
         """One tick of ``dt`` s: the surge by :func:`step_surge`, the yaw rate a lag
-        (YAW_LAG) toward :func:`yaw_rate` of the new speed (reversed going astern), the
-        sway decaying (SWAY_DAMPING), and the position moved along the mean heading."""
+        (YAW_LAG) toward the larger of :func:`yaw_rate` of the new speed (reversed going
+        astern) and the drive's (:func:`drive_yaw_rate`, the one that turns a boat at rest;
+        the larger, not the sum: at speed the hull's turn already comes of the drive's side
+        force), the sway decaying (SWAY_DAMPING), and the position moved along the mean
+        heading."""
         self.surge = step_surge(boat, self.surge, throttle, rudder_deg, dt)
         u = self.surge
         target = yaw_rate(boat, abs(u), rudder_deg)
         target = -target if u < 0.0 else target
+        if throttle:
+            drive = drive_yaw_rate(boat, u, drive_thrust(boat, u, throttle)[0], rudder_deg)
+            if abs(drive) > abs(target):
+                target = drive
         self.yaw += (target - self.yaw) * (1.0 - math.exp(-dt / YAW_LAG))
         self.sway *= math.exp(-SWAY_DAMPING * dt)
         if abs(self.sway) < 1e-4:

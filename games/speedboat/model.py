@@ -56,7 +56,7 @@ MISSED_S = 10.0
 HIT_GAP_S = 1.0
 """s: a hull grinding along the same thing counts as one hit"""
 RESTITUTION = {"buoy": 0.35, "post": 0.2, "dock": 0.2, "shore": 0.05}
-FRICTION = {"buoy": 0.2, "post": 0.3, "dock": 0.3, "shore": 0.6}
+FRICTION = {"buoy": 0.05, "post": 0.3, "dock": 0.3, "shore": 0.6}
 LOAD_RANGE = (0.0, 800.0)
 """kg of people, fuel and gear on top of the boat's preset loading"""
 CARD_STEPS = 12

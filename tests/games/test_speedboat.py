@@ -139,15 +139,82 @@ def test_a_buoy_rounded_on_its_side_gives_a_split() -> None:
 
 
 # --- hits and tunnelling -----------------------------------------------------------------------
+def _helm_toward(game: Speedboat, point: tuple[float, float], holding: str | None,
+                 ) -> tuple[list[tuple[str, object]], str | None]:
+    """The rudder commands that steer the player's boat at ``point`` (a helmsman holding port
+    or starboard while the bow is off it by more than a hundredth of a radian)."""
+    m = game.player.motion
+    want = math.atan2(point[1] - m.y, point[0] - m.x)
+    off = (want - m.heading + math.pi) % (2 * math.pi) - math.pi
+    side = "port" if off > 0.01 else "starboard" if off < -0.01 else None
+    commands: list[tuple[str, object]] = []
+    if side != holding:
+        commands += [(holding, False)] if holding else []
+        commands += [(side, True)] if side else []
+    return commands, side
+
+
+def _ram_buoy(game: Speedboat) -> None:
+    """Full throttle from the start, steered at buoy 1's centre until the first knock."""
+    game.step([("throttle", 1.0)], game.dt)
+    holding = None
+    for _ in range(60 * 30):
+        commands, holding = _helm_toward(game, game.course.buoys[0].at, holding)
+        game.step(commands, game.dt)  # type: ignore[arg-type]
+        if "hit" in game.events:
+            game.step([(holding, False)] if holding else [], game.dt)
+            return
+    raise AssertionError("never reached buoy 1")
+
+
+def _clear_of_buoys(game: Speedboat) -> bool:
+    return not any(game.surfaces.kinds[shape] == "buoy" for _, _, _, shape in
+                   game.hulls.touching(game.player.outline, game.player.pose))
+
+
+@pytest.mark.parametrize("helm", ["port", "starboard", None])
+def test_a_boat_rammed_into_a_buoy_is_clear_and_under_way_again(helm: str | None) -> None:
+    """Rammed square into a buoy at full throttle, the bow dead on its centre: with the helm
+    put over, the drive's thrust turns it off within 3 s, and with the helm centred the
+    screw's walk slides it off within 5 s; under way again, never astern."""
+    game = Speedboat.new()
+    _ram_buoy(game)
+    if helm:
+        game.step([(helm, True)], game.dt)
+    m, buoy = game.player.motion, game.course.buoys[0]
+    seconds = 3.0 if helm else 5.0
+    for _ in range(round(60 * seconds)):
+        game.step([], game.dt)
+        assert game.player.helm.throttle == 1.0
+    assert _clear_of_buoys(game)
+    assert math.dist((m.x, m.y), buoy.at) > 4.0 and m.speed() > 10.0 / 3.6 and m.surge > 0.0
+
+
+def test_the_tachometer_reads_the_idle_and_climbs_with_the_speed() -> None:
+    """The dash's rpm (drive_thrust's) is the idle in neutral, never 0, and at full
+    throttle climbs with the speed from a loaded screw at rest to the rated band at the top
+    speed: never pinned at the rev limiter on the way (15 to 55 km/h read 15 rpms)."""
+    hull = pb.RUNABOUT
+    assert pb.drive_thrust(hull, 0.0, 0.0)[1] == hull.idle_rpm > 0.0
+    top = pb.top_speed(hull)
+    rpms = [pb.drive_thrust(hull, top * k / 20, 1.0)[1] for k in range(21)]
+    assert rpms == sorted(set(rpms))  # rising, every step
+    assert rpms[0] < 0.6 * hull.wot_rpm and rpms[-1] < hull.wot_rpm
+    band = [pb.drive_thrust(hull, kmh / 3.6, 1.0)[1] for kmh in range(15, 56, 3)]
+    assert len({round(r) for r in band}) == len(band) and max(band) < hull.wot_rpm
+
+
 def test_ramming_a_buoy_costs_speed_and_a_penalty_once() -> None:
     game = Speedboat.new()
-    _straight(game, 120.0, 1)
-    before = None
+    game.step([("throttle", 1.0)], game.dt)
+    before, holding = None, None
     for _ in range(60 * 20):
         speed = game.player.motion.speed()
-        game.step([], game.dt)
+        commands, holding = _helm_toward(game, game.course.buoys[0].at, holding)
+        game.step(commands, game.dt)  # type: ignore[arg-type]
         if "hit" in game.events:
             before = speed
+            game.step([(holding, False)] if holding else [], game.dt)
             break
     assert before is not None and before > 10.0
     after = game.player.motion.speed()
@@ -309,8 +376,9 @@ def test_astern_backs_a_boat_off_the_shore_it_rammed() -> None:
     game.step([("throttle", -0.4), ("port", True)], game.dt)
     for _ in range(60 * 6):
         game.step([], game.dt)
-    assert m.surge < -1.0 and m.x < pinned[0] - 8.0  # backing off astern
-    assert abs(m.heading - pinned[1]) > 0.2  # and turning: free again
+    assert m.surge < -1.0 and m.x < pinned[0] - 4.0  # backing off astern
+    assert abs(m.heading - pinned[1]) > 0.2  # and turning (the drive swings the stern): free
+    assert not game.hulls.touching(game.player.outline, game.player.pose)
 
 
 def test_astern_power_and_the_stop_rule() -> None:

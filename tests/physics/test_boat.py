@@ -201,7 +201,11 @@ def test_the_card_built_a_few_steps_at_a_time_is_the_card() -> None:
     assert len(job.times) == len(job.speeds) == 3001
 
 
-def test_motion_straight_ahead_is_the_speed_step_and_its_integral() -> None:
+def test_motion_straight_ahead_is_the_speed_step_and_its_integral(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """With no prop walk (the one thing that turns a boat whose helm is centred), a boat
+    going straight ahead moves by the speed step, along its heading."""
+    monkeypatch.setattr(b, "PROP_WALK", 0.0)
     m, v = b.Motion(heading=math.radians(30.0)), 0.0
     for _ in range(500):
         m.step(b.RUNABOUT, 1.0, 0.0, 1 / 60)
@@ -209,6 +213,43 @@ def test_motion_straight_ahead_is_the_speed_step_and_its_integral() -> None:
         assert m.surge == v
     assert m.heading == math.radians(30.0) and m.sway == 0.0 and m.yaw == 0.0
     assert math.atan2(m.y, m.x) == pytest.approx(math.radians(30.0), abs=1e-12)
+
+
+def test_the_drive_steers_at_rest_and_fades_under_way() -> None:
+    """The drive's turned thrust yaws the boat at rest (an outboard's or sterndrive's turn on
+    the spot), more with more thrust and more rudder, less as the boat gathers way, to port
+    with the rudder to port ahead and the other way astern; nothing without thrust."""
+    hull = b.RUNABOUT
+    push = b.drive_thrust(hull, 0.0, 1.0)[0]
+    at_rest = b.drive_yaw_rate(hull, 0.0, push, 30.0)
+    assert 0.5 < at_rest < 3.0  # rad/s: a spin on the spot in a few seconds
+    assert b.drive_yaw_rate(hull, 0.0, 0.0, 30.0) == 0.0
+    rates = [b.drive_yaw_rate(hull, 0.0, push, d) for d in (5.0, 10.0, 20.0, 30.0)]
+    assert rates == sorted(rates) and rates[0] > 0.0
+    pushes = [b.drive_yaw_rate(hull, 0.0, f * push, 20.0) for f in (0.1, 0.3, 0.6, 1.0)]
+    assert pushes == sorted(pushes)
+    speeds = [b.drive_yaw_rate(hull, u, push, 30.0) for u in (0.0, 1.0, 3.0, 10.0, 20.0)]
+    assert speeds == sorted(speeds, reverse=True) and speeds[-1] < 0.1 * speeds[0]
+    assert b.drive_yaw_rate(hull, 0.0, -push, 30.0) < 0.0  # astern the drive turns it back
+    # under way the hull's own turn leads: the drive adds nothing to a steady turn
+    assert b.drive_yaw_rate(hull, 15.0, b.drive_thrust(hull, 15.0, 1.0)[0], 15.0) < \
+        b.yaw_rate(hull, 15.0, 15.0)
+
+
+def test_the_screw_walks_the_stern_at_rest_and_not_under_way() -> None:
+    """Prop walk: with the helm centred, a right-handed screw ahead yaws a boat at rest to
+    port and astern to starboard, a small fraction of the drive's own turn, and a run from
+    rest at full throttle turns by under a degree."""
+    hull = b.RUNABOUT
+    push = b.drive_thrust(hull, 0.0, 1.0)[0]
+    ahead, astern = b.drive_yaw_rate(hull, 0.0, push, 0.0), b.drive_yaw_rate(hull, 0.0,
+                                                                                -push, 0.0)
+    assert 0.0 < ahead < 0.2 * b.drive_yaw_rate(hull, 0.0, push, 30.0) and astern < 0.0
+    assert b.drive_yaw_rate(hull, 10.0, push, 0.0) < 0.001 * ahead
+    m = b.Motion()
+    for _ in range(300):
+        m.step(hull, 1.0, 0.0, 1 / 60)
+    assert 0.0 < math.degrees(m.heading) < 1.0 and m.x > 30.0
 
 
 def test_a_steady_turn_is_a_circle_of_the_turn_radius() -> None:

@@ -90,6 +90,16 @@ def test_more_load_is_never_quicker(name: str, throttle: float, load: float,
 @given(st.floats(0.2, 1.0), st.floats(-30.0, 30.0), st.integers(20, 200))
 def test_a_mirrored_rudder_gives_a_mirrored_path(throttle: float, rudder: float,
                                                 ticks: int) -> None:
+    """Mirror symmetry, bit for bit, of everything but the screw's walk (a right-handed
+    screw's, to one side by nature: tested on its own in test_boat.py)."""
+    walk, b.PROP_WALK = b.PROP_WALK, 0.0
+    try:
+        _mirrored(throttle, rudder, ticks)
+    finally:
+        b.PROP_WALK = walk
+
+
+def _mirrored(throttle: float, rudder: float, ticks: int) -> None:
     port, starboard = b.Motion(), b.Motion()
     for _ in range(ticks):
         port.step(b.RUNABOUT, throttle, rudder, 1 / 60)
