@@ -218,7 +218,7 @@ class _Window:
         if result is not None and result != self.reported:  # a game just ended: keep its best
             self.reported = result
             if scores.submit(result):
-                self.game.say(f"New best: {result.value:g} {result.unit}")
+                self.game.say(f"New best: {result.text}")
         elif result is None:
             self.reported = None
 

@@ -135,7 +135,7 @@ def _game_row(surface: pygame.Surface, row: Row, game_cls: type[Game], chosen: b
         best = [s for board, s in bests.items()
                 if board == game_cls.name or board.startswith(game_cls.name + " ")]
         line = f"python -m games play {row.label}" + (
-            f"   best: {best[0].value:g} {best[0].unit} ({best[0].board})" if best else "")
+            f"   best: {best[0].text} ({best[0].board})" if best else "")
         w.text(surface, w.fit(line, 15, room), (x, rect.top + (72 if big else 52)), 15,
                (150, 160, 180))
 

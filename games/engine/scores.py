@@ -41,6 +41,16 @@ class Score:
     higher: bool
     unit: str = ""
 
+    @property
+    def text(self) -> str:
+        """The value with its unit, the unit's first word singular for a count of one
+        ("1 shot to a target", "3 strokes", "12.4 s")."""
+        unit = self.unit
+        first, _, rest = unit.partition(" ")
+        if self.value == 1 and len(first) > 2 and first.endswith("s"):
+            unit = first[:-1] + (" " + rest if rest else "")
+        return f"{self.value:g} {unit}".rstrip()
+
     def beats(self, other: Score | None) -> bool:
         if other is None:
             return True

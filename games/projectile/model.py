@@ -160,7 +160,8 @@ class ProjectileRange(Game):
         self.show_forces = False
         """draw the force arrows and the predicted path (a display choice, kept in replays)"""
         self.target_hit = False
-        """the last shot hit: the target stays (with the winning trail) until the next shot"""
+        """the last shot hit: the next target and wind are set (and shown) already, and this
+        target's trails stay in view until the next shot"""
         self._launch: dict[str, Any] = {}
         """the launch fields of the shot in the air (RangeShot's first six)"""
         self.flight = FlightTracker(keep=KEEP_TRAILS)
@@ -278,10 +279,9 @@ class ProjectileRange(Game):
             self.speed_mps = value
 
     def _fire(self) -> None:
-        if self.target_hit:  # the winning shot stayed on show until now: a new target
+        if self.target_hit:  # the winning shot's trails stayed on show until now
             self.target_hit = False
             self.flight.clear()
-            self._new_target()
         self._ball = state((0.0, 0.0, 0.0), self.launch_velocity())
         self._prev_ball = self._ball
         self._flight_t = 0.0
@@ -339,7 +339,10 @@ class ProjectileRange(Game):
             self.say(f"On target! {self.shots} shot{'s' if self.shots != 1 else ''}")
             self.holes.append(self.shots)
             self.shots = 0
-            self.target_hit = True  # the next shot gets a new target; this one stays in view
+            self.target_hit = True
+            # the next target and wind now, while the player reads the verdict: the next
+            # shot is aimed at, and scored against, what is shown
+            self._new_target()
 
     # --- outcome -----------------------------------------------------------------
     def summary(self) -> dict[str, object]:

@@ -89,3 +89,51 @@ def test_range_view_zooms_pans_and_measures_without_commands() -> None:
     (x0, z0), (x1, z1) = view.look.tape
     assert math.hypot(x1 - x0, z1 - z0) == pytest.approx(math.hypot(30.0, 4.0), abs=0.2)
     view.draw(surface)
+
+
+def test_the_next_target_and_wind_are_set_when_the_winning_shot_lands() -> None:
+    """Issue 24: the target and the wind never change at the moment of firing. When a shot
+    lands on target the next ones are set (and drawn) at once, the winning trail stays in
+    view, and the next shot is scored against the target that was shown when it flew."""
+    from pathlib import Path
+
+    from games.engine import replay as rp
+    from games.projectile.model import ProjectileRange
+    from games.registry import lookup
+
+    replay = rp.load(Path(__file__).parent.parent / "replays" / "projectile_gravity_hit.json",
+                     lookup)
+    game = ProjectileRange(replay.settings)
+    session = Session(game, replay.seed)
+    by_tick = rp.commands_by_tick(replay)
+    before = (game.target_m, game.wind_mps)
+    for tick in range(replay.ticks):
+        session.tick(by_tick.get(tick, []))
+        if "hit" in game.events:
+            break
+        before = (game.target_m, game.wind_mps)
+    else:
+        raise AssertionError("the golden replay hits no target")
+    assert game.last_shot is not None and game.last_shot.hit
+    assert game.last_shot.target_m == before[0]
+    shown = (game.target_m, game.wind_mps)
+    assert shown != before  # a new target (and wind) at the landing
+    assert game.flight.ghosts  # the winning trail still on show
+    session.tick([("fire", None)])
+    assert (game.target_m, game.wind_mps) == shown  # firing changes neither
+    assert not game.flight.ghosts  # the last target's trails go with the first shot at this one
+    while game.flying:
+        session.tick([])
+    assert game.last_shot.target_m == shown[0] and game.last_shot.wind_mps in (0.0, shown[1])
+
+
+def test_a_score_of_one_reads_in_the_singular() -> None:
+    from games.engine.scores import Score
+
+    assert Score("projectile model 1", 1.0, False, "shots to a target").text == \
+        "1 shot to a target"
+    assert Score("projectile model 1", 3.0, False, "shots to a target").text == \
+        "3 shots to a target"
+    assert Score("golf", 1.0, False, "strokes").text == "1 stroke"
+    assert Score("drag", 1.0, False, "s").text == "1 s"
+    assert Score("paddle", 1.0, True, "").text == "1"
