@@ -123,16 +123,32 @@ class NoDisplay(RuntimeError):
     """There is no screen to open a window on."""
 
 
+def _no_window_system() -> bool:
+    """True where SDL would find no window system to open a window on: on X11 and Wayland
+    systems (not macOS or Windows, which always have one), when neither DISPLAY nor
+    WAYLAND_DISPLAY names a server and no SDL_VIDEODRIVER is asked for. Decided before SDL
+    probes, since its probe of Wayland prints a line of its own (XDG_RUNTIME_DIR)."""
+    if os.environ.get("SDL_VIDEODRIVER") or sys.platform in ("darwin", "win32", "cygwin"):
+        return False
+    return not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+NO_DISPLAY = ("no display to open a window on{}; run a replay headless instead:"
+              " python -m games replay FILE")
+
+
 def open_window(size: tuple[int, int], title: str) -> pygame.Surface:
-    """Open the resizable game window; NoDisplay if SDL found no window system and fell
-    back to an offscreen driver that nobody asked for (a window no one would see)."""
+    """Open the resizable game window; NoDisplay if there is no window system (DISPLAY and
+    WAYLAND_DISPLAY unset) or SDL found none and fell back to an offscreen driver that
+    nobody asked for (a window no one would see)."""
+    if _no_window_system():
+        raise NoDisplay(NO_DISPLAY.format(" (neither DISPLAY nor WAYLAND_DISPLAY is set)"))
     pygame.display.init()  # the mixer starts on its own, in Sounds, if there is audio
     driver = pygame.display.get_driver()
     asked = os.environ.get("SDL_VIDEODRIVER", "").lower()
     if driver in HEADLESS_DRIVERS and driver not in asked:
         pygame.display.quit()
-        raise NoDisplay(f"no display to open a window on (SDL fell back to its {driver!r}"
-                        " driver); run a replay headless instead: python -m games replay FILE")
+        raise NoDisplay(NO_DISPLAY.format(f" (SDL fell back to its {driver!r} driver)"))
     pygame.font.init()
     pygame.display.set_caption(title)
     pygame.display.set_icon(image("icon"))

@@ -164,12 +164,17 @@ def test_two_screenshots_of_one_tick_are_both_saved(tmp_path: Path) -> None:
     assert a.stat().st_size > 1000 and a.read_bytes() == b.read_bytes()
 
 
-def test_no_display_is_one_line_and_exit_2_not_an_invisible_window() -> None:
-    # no window system named anywhere: SDL falls back to its offscreen driver
-    hidden = ("SDL_VIDEODRIVER", "DISPLAY", "WAYLAND_DISPLAY")
+@pytest.mark.parametrize("args", [[], ["play", "paddle"]])
+def test_no_display_is_one_line_and_exit_2_not_an_invisible_window(args: list[str]) -> None:
+    """No window system named anywhere (nor XDG_RUNTIME_DIR, whose absence SDL's Wayland
+    probe reports on a line of its own): the launcher and a game each say so in exactly one
+    line, ours, and exit 2."""
+    hidden = ("SDL_VIDEODRIVER", "DISPLAY", "WAYLAND_DISPLAY", "XDG_RUNTIME_DIR")
     env = {k: v for k, v in os.environ.items() if k not in hidden}
-    done = subprocess.run([sys.executable, "-m", "games"], capture_output=True, text=True,
-                          timeout=60, env=env, cwd=Path(__file__).resolve().parents[2])
+    done = subprocess.run([sys.executable, "-m", "games", *args], capture_output=True,
+                          text=True, timeout=60, env=env,
+                          cwd=Path(__file__).resolve().parents[2])
     assert done.returncode == 2
-    ours = [line for line in done.stderr.splitlines() if line.startswith("python -m games")]
-    assert len(ours) == 1 and "no display" in ours[0] and "replay" in ours[0]
+    lines = done.stderr.splitlines()
+    assert len(lines) == 1, lines
+    assert lines[0].startswith("python -m games: no display") and "replay" in lines[0]
