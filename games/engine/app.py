@@ -172,6 +172,8 @@ class _Window:
         self.loop = FixedLoop(game_cls.dt)
         self.sounds = Sounds(game_cls.sounds)
         self.show_help = False
+        self._paused_under_help = False
+        """whether the game was paused when the help opened (it is while the help is up)"""
         self.reported: scores.Score | None = None
 
     def push(self, command: Command) -> None:
@@ -186,12 +188,19 @@ class _Window:
     def key_down(self, key: str) -> str:
         """A key pressed; "back" or "quit" if it ends the session, else ""."""
         loop = self.loop
-        if key in ("f1", "h"):
+        if key in ("f1", "h"):  # the help pauses the game; closing it resumes it if it ran
             self.show_help = not self.show_help
+            if self.show_help:
+                self._paused_under_help, loop.paused = loop.paused, True
+            else:
+                loop.paused = self._paused_under_help
         elif key == "escape":
             return "back" if self.from_launcher else "quit"
         elif key == "p":
-            loop.paused = not loop.paused
+            if self.show_help:  # paused under the help already: P says what closing it does
+                self._paused_under_help = not self._paused_under_help
+            else:
+                loop.paused = not loop.paused
         elif key == "o" and loop.paused:
             self.session.tick()
         elif key in ("[", "]"):

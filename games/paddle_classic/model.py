@@ -24,6 +24,7 @@ class ClassicPaddleGame(Game):
     description = "The book's chapter 6 PaddleGame exactly: mirror bounces in a 300 x 200 px box"
     dt = DT
     commands = (
+        CommandSpec("start", "press", "start the ball (the book's Start button)", ("space",)),
         CommandSpec("paddle_up", "hold", "move the paddle up", ("up", "w")),
         CommandSpec("paddle_down", "hold", "move the paddle down", ("down", "s")),
         CommandSpec("paddle", "value", "paddle centre, px (mouse)", low=PADDLE_RANGE[0],
@@ -42,14 +43,19 @@ class ClassicPaddleGame(Game):
         "paddle": Tone(220.0, 0.07, 0.5, noise=0.1),
         "wall": Tone(880.0, 0.04, 0.25),
     }
+    demo = ((0, "start", None),)
     demo_ticks = 40
 
     def setup(self, seed: int) -> None:
         self.rules = Rules(vx=self.setting("vx", float), vz=self.setting("vz", float))
         self.rules.set_paddle(self.setting("paddle", float))
+        self.started = False
+        """the ball is in play: until Start (as in the book's window) only the paddle moves"""
 
     def command(self, name: str, value: CommandValue) -> None:
-        if name == "paddle":
+        if name == "start":
+            self.started = True
+        elif name == "paddle":
             assert isinstance(value, float)
             self.rules.set_paddle(value)
 
@@ -57,6 +63,8 @@ class ClassicPaddleGame(Game):
         r = self.rules
         move = ("paddle_up" in self.holds) - ("paddle_down" in self.holds)
         r.set_paddle(r.paddle_z + move * SLIDER_SPEED * dt)
+        if not self.started:
+            return
         before = len(r.events)
         r.step()
         self.events = ["paddle" if kind == "paddle" else "wall"
@@ -78,4 +86,4 @@ class ClassicPaddleGame(Game):
     def state_values(self) -> list[float]:
         r = self.rules
         return [float(r.ticks), float(r.stopped), r.x, r.z, r.vx, r.vz, r.paddle_z,
-                float(len(r.events))]
+                float(len(r.events)), float(self.started)]

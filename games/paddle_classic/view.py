@@ -52,7 +52,8 @@ class ClassicPaddleView(View):
                                   (x0, y0, 10 * cam.scale, 2 * PADDLE_HALF * cam.scale))
         bx, bz = cam.to_screen(r.x, r.z)
         ball = pygame.draw.circle(surface, (200, 40, 40), (bx, bz), RADIUS * cam.scale)
-        status = "stopped: the ball got past the paddle (R restarts)" if r.stopped else "playing"
+        status = ("stopped: the ball got past the paddle (R restarts)" if r.stopped else
+                  "playing" if self.game.started else "Space: start")
         line = w.text(surface, f"{self.game.title}   tick {r.ticks}   vx {r.vx:+.0f} vz"
                       f" {r.vz:+.0f} px/s   returns"
                       f" {sum(1 for e in r.events if e[1] == 'paddle')}   {status}",

@@ -34,6 +34,7 @@ def test_bot_hits_a_range_target_by_trying_aims_on_copies() -> None:
 
 def test_bot_returns_the_books_paddle_ball_with_random_plans() -> None:
     session = Session(ClassicPaddleGame(), 0)
+    session.tick([("start", None)])  # the book's Start button
     bot: Bot[ClassicPaddleGame] = Bot(session)
     rng = random.Random(4)
 

@@ -313,3 +313,28 @@ def test_the_engine_modules_import_no_cycle() -> None:
                    for d in graph[start])
     cycles = [name for name in graph if reaches(name, name, set())]
     assert not cycles, f"import cycles through {sorted(cycles)}"
+
+
+def test_the_help_pauses_the_game_in_every_window() -> None:
+    """Issue 24: the help overlay pauses the action (paddle-classic's ball ran 30 ticks under
+    it); closing it resumes the game only if it was running, and P under the help decides
+    that."""
+    init_headless()
+    for name, (game_cls, view_cls) in GAMES.items():
+        window = app._Window((game_cls, view_cls), 1, None, pygame.Surface((640, 360)), False)
+        window.run(0.2)
+        ticks = window.session.ticks
+        window.key_down("h")
+        window.run(1.0)
+        assert window.session.ticks == ticks, name  # nothing moves under the help
+        window.key_down("h")
+        window.run(0.2)
+        assert window.session.ticks > ticks and not window.loop.paused, name
+        window.key_down("p")  # paused, then the help over it, then closed: still paused
+        window.key_down("f1")
+        window.key_down("f1")
+        assert window.loop.paused, name
+        window.key_down("h")
+        window.key_down("p")  # P under the help: run on once it closes
+        window.key_down("h")
+        assert not window.loop.paused, name

@@ -41,7 +41,10 @@ def test_a_corrupt_table_is_moved_aside_and_play_goes_on(tmp_path: Path) -> None
 def test_a_finished_game_reports_its_result() -> None:
     session = Session(ClassicPaddleGame(), 0)
     assert session.game.high_score() is None
-    while not session.game.rules.stopped:
+    session.tick([("start", None)])
+    for _ in range(10_000):  # the ball gets past the paddle in 150 ticks
+        if session.game.rules.stopped:
+            break
         session.tick([])
     result = session.game.high_score()
     assert result is not None and result.board == "paddle-classic" and result.higher
