@@ -88,6 +88,9 @@ class DragRaceView(View):
         self._strip(surface, cam)
         for lane, color in ((g.opponent, OPPONENT), (g.player, PLAYER)):
             self._car(surface, cam, lane, color)
+        # the player's car marked: a tag over it
+        tx, ty = cam.to_screen(g.player.x - CAR_LENGTH / 2, g.player.y + CAR_WIDTH / 2)
+        w.text(surface, "YOU", (tx, ty - w.px(4)), 13, PLAYER, anchor="midbottom", bold=True)
         self._tree(surface, pygame.Rect(12, 12, 92, strip_h - 24))
         layout.claim(surface, area)
         drawn = self._dash(surface, area)
@@ -233,8 +236,7 @@ class DragRaceView(View):
         lines = [status,
                  f"launch {g.launch_rpm:.0f} rpm (W/S), {g.setting('transmission', str)} shifts",
                  f"opponent: {g.driver.name}",
-                 f"{max(FINISH_M - s.x, 0.0):.0f} m to the finish" if s.x < FINISH_M else
-                 f"{max(BARRIER_M - s.x, 0.0):.0f} m to the barrier: brake (Down)"]
+                 self.distance_line()]
         if s.spinning:
             lines.append("WHEELSPIN: launch rpm too high")
         drawn.append(w.panel(surface, lines, (gx, area.top + 110), 15))
@@ -245,10 +247,20 @@ class DragRaceView(View):
             every = max(1, math.ceil(len(g.plot_speed) / PLOT_POINTS))  # the whole run
             plots = (pygame.Rect(area.right - plot_w - 10, top, plot_w, h),
                      pygame.Rect(area.right - plot_w - 10, top + h + 8, plot_w, h))
-            self._speed_plot.draw(surface, plots[0], series=g.plot_speed[::every])
-            self._rpm_plot.draw(surface, plots[1], (240, 170, 90), series=g.plot_rpm[::every])
+            self._speed_plot.draw(surface, plots[0], series=_decimated(g.plot_speed, every))
+            self._rpm_plot.draw(surface, plots[1], (240, 170, 90),
+                                series=_decimated(g.plot_rpm, every))
             drawn += plots
         return drawn
+
+    def distance_line(self) -> str:
+        """How far to the finish, then to the barrier (brake!), then where the car stopped."""
+        s = self.game.player.state
+        if s.x < FINISH_M:
+            return f"{max(FINISH_M - s.x, 0.0):.0f} m to the finish"
+        if s.speed == 0.0:
+            return f"stopped {max(BARRIER_M - s.x, 0.0):.0f} m short of the barrier"
+        return f"{max(BARRIER_M - s.x, 0.0):.0f} m to the barrier: brake (Down)"
 
     def _status(self) -> str:
         g = self.game
@@ -313,6 +325,14 @@ class DragRaceView(View):
             y += line
             w.text(surface, text_line, (box.left + 12, y), size)
         return box
+
+
+def _decimated(samples: list[float], every: int) -> list[float]:
+    """Every ``every``-th sample and always the newest: the plot's reading is the gauge's."""
+    out = samples[::every]
+    if samples and (len(samples) - 1) % every:
+        out.append(samples[-1])
+    return out
 
 
 @lru_cache(maxsize=4)

@@ -186,3 +186,30 @@ def test_a_car_that_never_leaves_is_out() -> None:
             break
     assert game.phase == "done" and game.player.no_show
     assert "never got to the line" in game.result
+
+
+def test_the_plots_read_what_the_gauges_read_and_a_stopped_car_is_told_so() -> None:
+    """Issue 24: the live plots thin the run to PLOT_POINTS but always end on the newest
+    sample (the speed plot said 2.0 km/h with the speedometer at 0), and once the car has
+    stopped past the finish the prompt no longer says to brake."""
+    from games.drag_race.view import PLOT_POINTS, DragRaceView, _decimated
+
+    replay = rp.load(REPLAYS / "drag_race_won.json", lookup)
+    game = DragRace(replay.settings)
+    session = Session(game, replay.seed)
+    view = DragRaceView(game)
+    by_tick = rp.commands_by_tick(replay)
+    said = set()
+    for tick in range(replay.ticks):
+        session.tick(by_tick.get(tick, []))
+        samples = game.plot_speed
+        if samples:
+            every = max(1, math.ceil(len(samples) / PLOT_POINTS))
+            plotted = _decimated(samples, every)
+            assert plotted[-1] == samples[-1] == game.player.state.speed * 3.6
+            assert len(plotted) <= PLOT_POINTS + 1
+        said.add(view.distance_line().split(" m ")[-1])
+    s = game.player.state
+    assert s.speed == 0.0 and s.x > FINISH_M
+    assert view.distance_line().startswith("stopped") and "brake" not in view.distance_line()
+    assert {"to the finish", "to the barrier: brake (Down)"} <= said
