@@ -203,7 +203,9 @@ class Dyno(ABC):
         if self.dyno_job is None or self.dyno_job[0] != key:
             cars = [self.setup_car] + [pc.with_gears(self.setup_car, final_drive=float(f))
                                        for f in DYNO_FINALS]
-            launches = [self.launch_rpm] + [c.best_launch_rpm() for c in cars[1:]]
+            # one computation for the set-up and the sweep: every car launched at the
+            # player's rpm, so the set-up's dot lies on the curve of the other final drives
+            launches = [self.launch_rpm] * len(cars)
             shifts = [self._shift_points(c) for c in cars]
             self.dyno_job = (key, pc.QuarterMileBatch(cars, launch_rpm=launches,
                                                       shift_rpm=shifts))

@@ -409,14 +409,25 @@ def _dyno(surface: pygame.Surface, g: DragRace) -> None:
                                           width - box.right - 32,
                                           height - left.bottom - 24))
 
+def final_drive_curve(final_drive: float, times: list[float]) -> list[tuple[float, float]]:
+    """The dyno's quarter miles against the final drive: the sweep's (DYNO_FINALS) and the
+    set-up's own at its final drive, one computation (all launched at the player's rpm), in
+    order of final drive: the set-up's dot is a point of the curve (between the sweep's
+    points the time jumps where a gear's shift comes before the line)."""
+    points = [(float(f), t) for f, t in zip(DYNO_FINALS, times[1:], strict=True)]
+    if DYNO_FINALS[0] <= final_drive <= DYNO_FINALS[-1]:
+        points.append((final_drive, times[0]))
+    return sorted((f, t) for f, t in points if math.isfinite(t))
+
+
 def _prediction(surface: pygame.Surface, g: DragRace, rect: pygame.Rect) -> None:
     times = g.dyno_prediction()
     if times is None:
         w.text(surface, "re-simulating the quarter mile...", rect.center, 16,
                anchor="center")
         return
-    mine, sweep = times[0], times[1:]
-    ok = [(f, t) for f, t in zip(DYNO_FINALS, sweep, strict=True) if math.isfinite(t)]
+    mine = times[0]
+    ok = final_drive_curve(g.setup_car.final_drive, times)
     lo = min(t for _, t in ok) - 0.1 if ok else 13.0
     hi = max(t for _, t in ok) + 0.1 if ok else 15.0
     inner = w.xy_plot(surface, rect, [([f for f, _ in ok], [t for _, t in ok], w.ACCENT)],

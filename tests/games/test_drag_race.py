@@ -164,6 +164,17 @@ def test_the_dyno_edits_the_gears_and_predicts_with_the_batch_path() -> None:
     assert times[0] == pytest.approx(direct.time_at_distance(pc.QUARTER_MILE_M), abs=1e-3)
     session.tick([("ratio_reset", None)])
     assert game.setup_car == pc.BOXSTER_S
+    # the set-up's time is a point of the curve it is drawn on, one computation for both
+    # (its dot sat 0.1 s off the curve, which was launched otherwise and skipped it)
+    while game.dyno_prediction() is None:
+        session.tick([])
+    stock = game.dyno_prediction()
+    assert stock is not None
+    from games.drag_race.view import final_drive_curve
+
+    curve = final_drive_curve(pc.BOXSTER_S.final_drive, stock)
+    assert (pc.BOXSTER_S.final_drive, stock[0]) in curve and curve == sorted(curve)
+    assert len(curve) == 1 + len(DYNO_FINALS)
     session.tick([("dyno", None), ("go", None)])
     assert game.phase == "tree" and not game.show_dyno
 

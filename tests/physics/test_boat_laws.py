@@ -16,9 +16,10 @@ from hypothesis import strategies as st
 from physics import boat as b
 
 PRESETS = st.sampled_from(sorted(b.PRESETS))
-screws = st.builds(
-    lambda d, ratio, z, ae: b.Propeller(d, ratio * d, z, ae),
-    st.floats(0.2, 1.0), st.floats(0.5, 1.4), st.integers(2, 7), st.floats(0.3, 1.05))
+screws = st.builds(  # pitch/diameter kept an ulp inside the B-series' range: ratio*d/d
+    lambda d, ratio, z, ae: b.Propeller(d, ratio * d, z, ae),  # can round past its ends
+    st.floats(0.2, 1.0), st.floats(0.5 + 1e-12, 1.4 - 1e-12), st.integers(2, 7),
+    st.floats(0.3, 1.05))
 
 
 @settings(max_examples=300)
