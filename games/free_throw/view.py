@@ -94,7 +94,6 @@ class FreeThrowView(View):
                                ghost_color=lambda _: (120, 130, 160), ghost_width=1)]
         ball = g.ball_position(alpha)
         drawn.append(self._ring(surface, cam, front=False))
-        drawn.append(self._net(surface, cam, ball))
         drawn.append(self._shooter(surface, cam))
         if g.phase in ("aim", "power"):
             if self.show_path and g.path_allowed:
@@ -104,6 +103,9 @@ class FreeThrowView(View):
             drawn.append(self._ball(surface, cam, ball))
         elif g.phase in ("aim", "power"):
             drawn.append(self._ball(surface, cam, (-g.spot.distance_m, g.release_height)))
+        # the net and the ring's near half in front of the ball and the trails: a made ball
+        # drops inside the net, and a trail through the hoop's space shows behind its strands
+        drawn.append(self._net(surface, cam, ball))
         drawn.append(self._ring(surface, cam, front=True))
         hud = self._hud(surface)
         drawn += [hud, self._results(surface, hud)]

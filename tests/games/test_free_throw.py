@@ -214,3 +214,37 @@ def test_a_circle_surface_is_swept_like_the_physics_rim() -> None:
     cx, cz = hoop.front_rim
     assert math.hypot(mine.center[0] - cx, mine.center[1] - cz) == pytest.approx(
         radius + hoop.tube_radius)
+
+
+def test_a_made_ball_drops_inside_the_net() -> None:
+    """Issue 24: the net is drawn in front of the ball (and of the trails), so a ball that
+    goes in is seen inside it, its strands across the ball (where the net, stretched out
+    round the ball, still crosses it), never the ball painted over the net."""
+    from games.engine.frame import draw_frame
+    from games.free_throw.view import NET, NET_DEPTH
+
+    init_headless()
+    replay = rp.load(REPLAYS / "free_throw_rim_in.json", lookup)
+    game = FreeThrow(replay.settings)
+    session = Session(game, replay.seed)
+    view = FreeThrowView(game)
+    surface = pygame.Surface((1280, 720))
+    by_tick = rp.commands_by_tick(replay)
+    h, seen, crossed = game.hoop, 0, 0
+    for tick in range(replay.ticks):
+        session.tick(by_tick.get(tick, []))
+        draw_frame(view, surface, 1.0)
+        ball = game.ball_position(1.0)
+        if ball is None or abs(ball[0]) >= h.inner_radius or not (
+                h.rim_height - NET_DEPTH + 0.1 < ball[1] < h.rim_height - 0.12):
+            continue
+        assert view.camera is not None
+        cx, cy = view.camera.to_screen(*ball)
+        r = game.ball_model.radius * view.camera.scale - 1.0
+        disc = [surface.get_at((round(cx + dx), round(cy + dy)))[:3]
+                for dx in range(-int(r), int(r) + 1) for dy in range(-int(r), int(r) + 1)
+                if dx * dx + dy * dy < r * r]
+        crossed += sum(1 for c in disc if tuple(c) == NET) > 10  # strands over the ball
+        seen += 1
+    assert seen >= 5  # the made ball spent frames inside the net
+    assert crossed >= seen // 2, (crossed, seen)  # drawn behind it (none when drawn over it)
