@@ -369,10 +369,14 @@ def _dyno(surface: pygame.Surface, g: DragRace) -> None:
     rpm = np.linspace(1000.0, car.limiter, 80)
     torque = car.torques(rpm)
     power = torque * rpm * 2 * math.pi / 60 / 1000
-    w.xy_plot(surface, left, [(rpm.tolist(), torque.tolist(), (240, 170, 90)),
-                              (rpm.tolist(), power.tolist(), (120, 200, 240))],
-              (1000.0, 8000.0), (0.0, 350.0), "engine: torque (N*m, orange),"
-              " power (kW, blue)", "rpm")
+    engine = w.xy_plot(surface, left, [(rpm.tolist(), torque.tolist(), (240, 170, 90)),
+                                       (rpm.tolist(), power.tolist(), (120, 200, 240))],
+                       (1000.0, 8000.0), (0.0, 350.0), "engine: torque (N*m, orange),"
+                       " power (kW on the left, hp on the right, blue)", "rpm")
+    for hp, kw in hp_ticks(350.0):  # the power's second scale, inside the right edge
+        y = engine.bottom - kw / 350.0 * engine.height
+        pygame.draw.line(surface, (120, 200, 240), (engine.right - 6, y), (engine.right, y), 2)
+        w.text(surface, f"{hp} hp", (engine.right - 9, y), 12, (120, 200, 240), "midright")
     top_v = car.speed_at(car.limiter, car.top_gear) * 1.02
     v = np.linspace(0.5, top_v, 120)
     series = []
@@ -408,6 +412,17 @@ def _dyno(surface: pygame.Surface, g: DragRace) -> None:
     _prediction(surface, g, pygame.Rect(box.right + 16, left.bottom + 12,
                                           width - box.right - 32,
                                           height - left.bottom - 24))
+
+KW_PER_HP = 0.745699872
+"""kW in one mechanical horsepower (550 ft*lbf/s)"""
+
+
+def hp_ticks(top_kw: float, step_hp: int = 100) -> list[tuple[int, float]]:
+    """(hp, kW) of a tick every ``step_hp`` horsepower up to ``top_kw``: the dyno's power
+    curve read in hp as well as kW."""
+    return [(hp, hp * KW_PER_HP) for hp in range(step_hp, int(top_kw / KW_PER_HP) + 1,
+                                                  step_hp)]
+
 
 def final_drive_curve(final_drive: float, times: list[float]) -> list[tuple[float, float]]:
     """The dyno's quarter miles against the final drive: the sweep's (DYNO_FINALS) and the

@@ -224,3 +224,12 @@ def test_the_plots_read_what_the_gauges_read_and_a_stopped_car_is_told_so() -> N
     assert s.speed == 0.0 and s.x > FINISH_M
     assert view.distance_line().startswith("stopped") and "brake" not in view.distance_line()
     assert {"to the finish", "to the barrier: brake (Down)"} <= said
+
+
+def test_the_dyno_reads_power_in_kw_and_hp() -> None:
+    """Issue 24: the power curve has a kW scale and an hp one (1 hp = 745.7 W)."""
+    from games.drag_race.view import hp_ticks
+
+    ticks = hp_ticks(350.0)
+    assert [hp for hp, _ in ticks] == [100, 200, 300, 400]  # 469 hp at the top of 350 kW
+    assert ticks[0][1] == pytest.approx(74.57, abs=0.01) and ticks[-1][1] <= 350.0
