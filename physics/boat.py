@@ -47,7 +47,8 @@ not in the book's code, whose boat has no forces). Each part, and where it comes
   RK4 keeps its fourth order through the hump (a property test measures it).
 * In 2-D: steady turns (:func:`turn_radius`, :func:`yaw_rate`, :func:`turn_drag`), heel
   ignored; the drive's turned thrust, which steers the boat at low and zero speed as an
-  outboard or sterndrive does (:func:`drive_yaw_rate`); the boat on the water
+  outboard or sterndrive does, and a right-handed screw's walk (:func:`drive_yaw_rate`,
+  PROP_WALK); the boat on the water
   (:class:`Motion`: the surge by RK4, the yaw rate lagging toward the turn's v/R or the
   drive's, a sideways knock dying away) and its attitude (:func:`running_trim`,
   :func:`plane_state`).
