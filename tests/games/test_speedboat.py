@@ -16,6 +16,8 @@ from hypothesis import strategies as st
 
 from games.engine import assets
 from games.engine import replay as rp
+from games.engine.bot import hold_commands
+from games.engine.commands import Command
 from games.engine.frame import draw_frame
 from games.engine.loop import Session
 from games.registry import lookup
@@ -139,30 +141,24 @@ def test_a_buoy_rounded_on_its_side_gives_a_split() -> None:
 
 
 # --- hits and tunnelling -----------------------------------------------------------------------
-def _helm_toward(game: Speedboat, point: tuple[float, float], holding: str | None,
-                 ) -> tuple[list[tuple[str, object]], str | None]:
-    """The rudder commands that steer the player's boat at ``point`` (a helmsman holding port
-    or starboard while the bow is off it by more than a hundredth of a radian)."""
-    m = game.player.motion
-    want = math.atan2(point[1] - m.y, point[0] - m.x)
-    off = (want - m.heading + math.pi) % (2 * math.pi) - math.pi
-    side = "port" if off > 0.01 else "starboard" if off < -0.01 else None
-    commands: list[tuple[str, object]] = []
-    if side != holding:
-        commands += [(holding, False)] if holding else []
-        commands += [(side, True)] if side else []
-    return commands, side
+def _helm_toward(game: Speedboat, point: tuple[float, float] | None) -> list[Command]:
+    """The rudder commands that steer the player's boat at ``point`` (port or starboard
+    held while the bow is off it by more than a hundredth of a radian; None: let go)."""
+    off = 0.0
+    if point is not None:
+        m = game.player.motion
+        off = math.atan2(point[1] - m.y, point[0] - m.x) - m.heading
+        off = (off + math.pi) % (2 * math.pi) - math.pi
+    return hold_commands(game.holds, {"port": off > 0.01, "starboard": off < -0.01})
 
 
 def _ram_buoy(game: Speedboat) -> None:
     """Full throttle from the start, steered at buoy 1's centre until the first knock."""
     game.step([("throttle", 1.0)], game.dt)
-    holding = None
     for _ in range(60 * 30):
-        commands, holding = _helm_toward(game, game.course.buoys[0].at, holding)
-        game.step(commands, game.dt)  # type: ignore[arg-type]
+        game.step(_helm_toward(game, game.course.buoys[0].at), game.dt)
         if "hit" in game.events:
-            game.step([(holding, False)] if holding else [], game.dt)
+            game.step(_helm_toward(game, None), game.dt)
             return
     raise AssertionError("never reached buoy 1")
 
@@ -207,14 +203,13 @@ def test_the_tachometer_reads_the_idle_and_climbs_with_the_speed() -> None:
 def test_ramming_a_buoy_costs_speed_and_a_penalty_once() -> None:
     game = Speedboat.new()
     game.step([("throttle", 1.0)], game.dt)
-    before, holding = None, None
+    before = None
     for _ in range(60 * 20):
         speed = game.player.motion.speed()
-        commands, holding = _helm_toward(game, game.course.buoys[0].at, holding)
-        game.step(commands, game.dt)  # type: ignore[arg-type]
+        game.step(_helm_toward(game, game.course.buoys[0].at), game.dt)
         if "hit" in game.events:
             before = speed
-            game.step([(holding, False)] if holding else [], game.dt)
+            game.step(_helm_toward(game, None), game.dt)
             break
     assert before is not None and before > 10.0
     after = game.player.motion.speed()
