@@ -11,12 +11,29 @@ interpolation (1 from s = 2 on). Each 100 ms tick (dt 0.1 s, the time accumulate
 inner wall's temperature T(thickness, t); above 550 K the gasoline ignites and the run
 stops. Ti = 300 K; aluminium alpha = 9.975e-5 m^2/s, concrete 6.6e-7.
 
+**The improved wall** (:func:`conduct`), each change named:
+
+* the wall is a slab of its thickness, not a semi-infinite solid: the flame holds its outer
+  face at Tb and its inner face, wetted by gasoline that conducts little, is taken as
+  insulated (no heat out), so the inner face warms faster than the closed form says;
+* it is solved by finite differences (explicit FTCS, 40 cells, Fourier number 0.4 a step),
+  second order in the cell size; the slab's exact answer at the inner face is the series
+  ``(T - Tb)/(Ti - Tb) = sum_m 4*(-1)^m/((2m+1)*pi) * exp(-alpha*((2m+1)*pi/(2L))^2*t)``
+  (:func:`slab_inner_exact`), and the semi-infinite closed form with ``math.erf`` and with
+  the book's table are reported beside it;
+* the diffusivities are Incropera & DeWitt's (Fundamentals of Heat and Mass Transfer, 5th
+  ed., tables A.1 and A.3, at 300 K; alpha = k/(rho*cp)): pure aluminium 97.1e-6 m^2/s
+  (the book: 99.75e-6), plain carbon steel 17.7e-6, AISI 304 stainless 3.95e-6, stone-mix
+  concrete 0.692e-6 (the book: 0.66e-6) and pure copper 117e-6.
+
 Example, the defaults (0.02 m, a 1000 K flame)::
 
     >>> round(gas_tank("aluminum").ignition_t, 1), round(gas_tank("concrete").ignition_t, 1)
     (2.4, 355.7)
+    >>> conduct("aluminum").ignition_tick, conduct("concrete").ignition_tick
+    (12, 1598)
 
-Copy: this file alone (the standard library is its only need).
+Copy: this file alone (numpy is its only need).
 """
 
 from __future__ import annotations
@@ -24,6 +41,8 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+
+import numpy as np
 
 ERF_TABLE = (0.0, 0.1125, 0.2227, 0.3286, 0.4284, 0.5205, 0.6039, 0.6778, 0.7421, 0.7969,
              0.8427, 0.8802, 0.9103, 0.9340, 0.9523, 0.9661, 0.9764, 0.9838, 0.9891, 0.9928,
@@ -83,5 +102,76 @@ def gas_tank(material: str = "aluminum", thickness: float = 0.02, flame_k: float
         run.samples.append((t, inner))
         if inner > IGNITION_K:
             run.ignition_tick, run.ignition_t = tick, t
+            break
+    return run
+
+
+# --- the improved wall ------------------------------------------------------------------------
+
+REAL_MATERIALS = {"aluminum": 97.1e-6, "steel": 17.7e-6, "stainless": 3.95e-6,
+                  "concrete": 0.692e-6, "copper": 117e-6}
+"""m^2/s at 300 K (Incropera & DeWitt, tables A.1 and A.3)"""
+CELLS, FOURIER = 40, 0.4
+
+
+def slab_inner_exact(t: float, thickness: float, alpha: float, flame_k: float) -> float:
+    """K at the insulated inner face of a slab ``thickness`` m thick whose outer face has
+    been at ``flame_k`` for ``t`` s (the Fourier series, summed until its terms vanish)."""
+    if t <= 0.0:
+        return INITIAL_K
+    lam = math.pi / (2.0 * thickness)
+    terms = max(2, int(math.sqrt(40.0 / (alpha * t)) / (2.0 * lam)) + 2)
+    m = np.arange(terms)
+    odd = 2 * m + 1
+    u = float(np.sum(4.0 * (-1.0) ** m / (odd * math.pi) * np.exp(-alpha * (odd * lam) ** 2 * t)))
+    return flame_k + (INITIAL_K - flame_k) * u
+
+
+@dataclass
+class Conduction:
+    """The improved run: ignition (None if not within the run) and, at every 0.1 s tick,
+    (t s, the finite-difference inner face K, the slab's exact K, the semi-infinite closed
+    form with math.erf K, the same with the book's table K)."""
+
+    ignition_tick: int | None
+    ignition_t: float | None
+    samples: list[tuple[float, float, float, float, float]] = field(default_factory=list)
+
+
+def conduct(material: str = "aluminum", thickness: float = 0.02, flame_k: float = 1000.0,
+            max_ticks: int = 20_000, cells: int = CELLS) -> Conduction:
+    """The tank's wall by finite differences: node 0 at the flame, node ``cells`` the inner
+    face (a mirror node beyond it keeps it insulated), stepped at Fourier number 0.4 (the
+    last step of each tick shortened to land on it) until the inner face passes 550 K."""
+    if material not in REAL_MATERIALS:
+        raise ValueError(f"material must be one of {', '.join(REAL_MATERIALS)},"
+                         f" got {material!r}")
+    if not (math.isfinite(thickness) and thickness > 0.0):
+        raise ValueError(f"thickness must be a finite number > 0 m, got {thickness!r}")
+    if not (math.isfinite(flame_k) and flame_k > 0.0):
+        raise ValueError(f"flame_k must be a finite number > 0 K, got {flame_k!r}")
+    alpha, dx = REAL_MATERIALS[material], thickness / cells
+    temp = np.full(cells + 1, INITIAL_K)
+    temp[0] = flame_k
+    step = FOURIER * dx * dx / alpha
+    run = Conduction(None, None)
+    t = 0.0
+    for tick in range(1, min(max_ticks, MAX_TICKS) + 1):
+        end = tick * DT
+        while t < end - 1e-12:
+            h = min(step, end - t)
+            f = alpha * h / (dx * dx)
+            lap = np.empty_like(temp)
+            lap[1:-1] = temp[:-2] - 2.0 * temp[1:-1] + temp[2:]
+            lap[-1] = 2.0 * (temp[-2] - temp[-1])  # the mirror node: no flux through the face
+            lap[0] = 0.0
+            temp += f * lap
+            t += h
+        inner = float(temp[-1])
+        run.samples.append((end, inner, slab_inner_exact(end, thickness, alpha, flame_k),
+                            wall_temperature(thickness, end, alpha, flame_k, math.erf),
+                            wall_temperature(thickness, end, alpha, flame_k)))
+        if inner > IGNITION_K:
+            run.ignition_tick, run.ignition_t = tick, end
             break
     return run

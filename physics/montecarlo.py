@@ -23,6 +23,11 @@ Book: *Physics for Game Programmers*, chapter 15 ("Probabilistic simulations").
 * **PiEstimator**: points uniform in the unit square; pi ~ 4*(inside the circle of radius
   0.5 about (0.5, 0.5))/N.
 
+**Improved**: the inverse fixed; the speeds drawn as a histogram against the normal's
+expected counts (:func:`histogram`, with Pearson's chi-square, :func:`chi_square`); and pi's
+estimate with its standard error ``4*sqrt(p*(1-p)/N)``, p = pi/4 (:func:`pi_band`), as it
+converges (:func:`pi_convergence`).
+
 Examples::
 
     >>> round(inverse_normal(0.99), 3), round(inverse_normal(0.99, fixed=True), 3)
@@ -83,19 +88,28 @@ class Speeds:
     high: float
 
 
-def soldier_speeds(n: int = 30, mean: float = 5.0, sd: float = 1.0, seed: int = 0,
-                   ticks: int = 1, fixed: bool = False) -> Speeds:
-    """The speeds SoldierGame gives ``n`` soldiers over ``ticks`` ticks, from a generator
-    seeded with ``seed`` (the book's draws p = 0 would give NaN: a zero draw is drawn again)."""
+def draw_speed(rng: random.Random, mean: float, sd: float, fixed: bool = False) -> float:
+    """One soldier's speed, ``mean + sd*x(p)`` (a draw p = 0, NaN in the book, drawn again)."""
+    p = 0.0
+    while p == 0.0:
+        p = rng.random()
+    return mean + sd * inverse_normal(p, fixed)
+
+
+def draw_speeds(n: int = 30, mean: float = 5.0, sd: float = 1.0, seed: int = 0,
+                ticks: int = 1, fixed: bool = False) -> list[float]:
+    """Every speed SoldierGame gives ``n`` soldiers over ``ticks`` ticks, from a generator
+    seeded with ``seed``."""
     if not (1 <= n <= 100_000 and 1 <= ticks <= 100_000 and n * ticks <= 1_000_000):
         raise ValueError(f"n and ticks must be >= 1 with n*ticks <= 1,000,000, got {n}, {ticks}")
     rng = random.Random(seed)
-    speeds = []
-    for _ in range(n * ticks):
-        p = 0.0
-        while p == 0.0:
-            p = rng.random()
-        speeds.append(mean + sd * inverse_normal(p, fixed))
+    return [draw_speed(rng, mean, sd, fixed) for _ in range(n * ticks)]
+
+
+def soldier_speeds(n: int = 30, mean: float = 5.0, sd: float = 1.0, seed: int = 0,
+                   ticks: int = 1, fixed: bool = False) -> Speeds:
+    """The statistics of :func:`draw_speeds`."""
+    speeds = draw_speeds(n, mean, sd, seed, ticks, fixed)
     sd_of = statistics.pstdev(speeds) if len(speeds) > 1 else 0.0
     return Speeds(len(speeds), statistics.fmean(speeds), sd_of, min(speeds), max(speeds))
 
@@ -118,3 +132,62 @@ def estimate_pi(n: int = 10, seed: int = 0) -> PiEstimate:
         if (x - 0.5) ** 2 + (y - 0.5) ** 2 <= 0.25:
             inside += 1
     return PiEstimate(4.0 * inside / n, inside, n)
+
+
+@dataclass(frozen=True)
+class Bin:
+    """One histogram bar: its edges, the draws in it, and a normal's expected count."""
+
+    low: float
+    high: float
+    count: int
+    expected: float
+
+
+def histogram(values: list[float], mean: float, sd: float, bins: int = 12,
+              span: float = 3.0) -> list[Bin]:
+    """``values`` in ``bins`` equal bars over mean +- ``span`` sd (the two end bars open to
+    the tails), each with the count the normal N(mean, sd) expects there."""
+    if not (bins >= 2 and sd > 0.0 and values):
+        raise ValueError(f"need bins >= 2, sd > 0 and some values, got {bins}, {sd}, "
+                         f"{len(values)}")
+    edges = [mean + sd * span * (2.0 * i / bins - 1.0) for i in range(bins + 1)]
+    counts = [0] * bins
+    for v in values:
+        counts[min(max(int((v - edges[0]) / (edges[1] - edges[0])), 0), bins - 1)] += 1
+    cdf = [0.0, *(exact_cdf((e - mean) / sd) for e in edges[1:-1]), 1.0]
+    return [Bin(edges[i], edges[i + 1], counts[i], len(values) * (cdf[i + 1] - cdf[i]))
+            for i in range(bins)]
+
+
+def chi_square(bars: list[Bin]) -> float:
+    """Pearson's statistic, sum (count - expected)^2/expected: about the number of bars
+    less one when the draws are from the normal."""
+    return sum((b.count - b.expected) ** 2 / b.expected for b in bars)
+
+
+PI_P = math.pi / 4.0
+"""the chance a point falls in the circle"""
+
+
+def pi_band(n: int) -> float:
+    """The standard error of the estimate after ``n`` points, ``4*sqrt(p*(1-p)/n)``."""
+    return 4.0 * math.sqrt(PI_P * (1.0 - PI_P) / n)
+
+
+def pi_convergence(n: int, seed: int = 0) -> list[tuple[int, float, float]]:
+    """(points, estimate, standard error) after 10, 20, 50, 100, ... points and at ``n``,
+    along one seeded run (the points of :func:`estimate_pi`)."""
+    if not 1 <= n <= 10_000_000:
+        raise ValueError(f"n must be in [1, 10,000,000], got {n!r}")
+    marks = sorted({*(m * 10 ** k for k in range(1, 8) for m in (1, 2, 5) if m * 10 ** k < n),
+                    n})
+    rng, inside, out = random.Random(seed), 0, []
+    done = 0
+    for mark in marks:
+        for _ in range(mark - done):
+            x, y = rng.random(), rng.random()
+            inside += (x - 0.5) ** 2 + (y - 0.5) ** 2 <= 0.25
+        done = mark
+        out.append((mark, 4.0 * inside / mark, pi_band(mark)))
+    return out

@@ -15,6 +15,10 @@ x(0.1) = -0.2271678 with gravity; its shipped output file was made without::
     >>> round(float(rk4_step(Spring().rhs, 0.0, np.array([0.0, -0.2]), 0.1)[X]), 7)
     -0.2271678
 
+The improved mode of the calculator (``python -m physics lab spring``) steps the same RK4 at
+t = i*dt and reports beside it the exact solution (:meth:`Spring.exact`) and the energy
+(:meth:`Spring.energy`), which damping drains at ``mu*v^2``.
+
 Copy: this file with ode.py (numpy is its only other need).
 """
 
@@ -70,6 +74,11 @@ class Spring:
         out[..., V] = self.gravity - (self.damping * v + self.stiffness * x) / self.mass
         out[..., X] = v
         return out
+
+    def energy(self, x: float, v: float) -> float:
+        """J: kinetic, spring and gravity's energy, ``m*v^2/2 + k*x^2/2 - m*G*x`` (x up,
+        G < 0). Damping drains it at ``mu*v^2`` W; nothing else changes it."""
+        return 0.5 * self.mass * v * v + 0.5 * self.stiffness * x * x - self.mass * self.gravity * x
 
     def exact(self, t: float, x0: float, v0: float = 0.0) -> tuple[float, float]:
         """The analytic ``(v, x)`` at time ``t`` s from ``x0`` m and ``v0`` m/s.

@@ -164,7 +164,6 @@ def test_the_tables_title_names_the_mode(capsys: pytest.CaptureFixture[str]) -> 
 
 @pytest.mark.parametrize(("argv", "option"), [
     (["gravity"], "--book"),
-    (["gas-tank"], "--book"),
     (["normal", "--book"], "--x"),
     (["normal", "--p", "1"], "--p"),
     (["soldiers", "--n", "0"], "--n"),
