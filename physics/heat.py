@@ -114,17 +114,60 @@ REAL_MATERIALS = {"aluminum": 97.1e-6, "steel": 17.7e-6, "stainless": 3.95e-6,
 CELLS, FOURIER = 40, 0.4
 
 
-def slab_inner_exact(t: float, thickness: float, alpha: float, flame_k: float) -> float:
-    """K at the insulated inner face of a slab ``thickness`` m thick whose outer face has
-    been at ``flame_k`` for ``t`` s (the Fourier series, summed until its terms vanish)."""
+def slab_exact(x: float, t: float, thickness: float, alpha: float, flame_k: float) -> float:
+    """K at depth ``x`` m of a slab ``thickness`` m thick, insulated at its inner face, whose
+    outer face has been at ``flame_k`` for ``t`` s (the Fourier series, summed until its
+    terms vanish)."""
     if t <= 0.0:
-        return INITIAL_K
+        return flame_k if x == 0.0 else INITIAL_K
     lam = math.pi / (2.0 * thickness)
     terms = max(2, int(math.sqrt(40.0 / (alpha * t)) / (2.0 * lam)) + 2)
-    m = np.arange(terms)
-    odd = 2 * m + 1
-    u = float(np.sum(4.0 * (-1.0) ** m / (odd * math.pi) * np.exp(-alpha * (odd * lam) ** 2 * t)))
+    odd = 2 * np.arange(terms) + 1
+    u = float(np.sum(4.0 / (odd * math.pi) * np.sin(odd * lam * x)
+                     * np.exp(-alpha * (odd * lam) ** 2 * t)))
     return flame_k + (INITIAL_K - flame_k) * u
+
+
+def slab_inner_exact(t: float, thickness: float, alpha: float, flame_k: float) -> float:
+    """K at the slab's insulated inner face (:func:`slab_exact` at x = thickness)."""
+    return slab_exact(thickness, t, thickness, alpha, flame_k)
+
+
+class Wall:
+    """The tank's wall by finite differences: ``temp[0]`` at the flame, ``temp[cells]`` the
+    inner face (a mirror node beyond it keeps it insulated), stepped at Fourier number 0.4,
+    the last step of an :meth:`advance` shortened to land on its end."""
+
+    def __init__(self, material: str = "aluminum", thickness: float = 0.02,
+                 flame_k: float = 1000.0, cells: int = CELLS) -> None:
+        if material not in REAL_MATERIALS:
+            raise ValueError(f"material must be one of {', '.join(REAL_MATERIALS)},"
+                             f" got {material!r}")
+        if not (math.isfinite(thickness) and thickness > 0.0):
+            raise ValueError(f"thickness must be a finite number > 0 m, got {thickness!r}")
+        if not (math.isfinite(flame_k) and flame_k > 0.0):
+            raise ValueError(f"flame_k must be a finite number > 0 K, got {flame_k!r}")
+        self.alpha, self.thickness, self.flame_k = REAL_MATERIALS[material], thickness, flame_k
+        self.dx = thickness / cells
+        self.temp = np.full(cells + 1, INITIAL_K)
+        self.temp[0] = flame_k
+        self.t = 0.0
+
+    @property
+    def inner(self) -> float:
+        """K at the inner face."""
+        return float(self.temp[-1])
+
+    def advance(self, duration: float) -> None:
+        end, step = self.t + duration, FOURIER * self.dx * self.dx / self.alpha
+        lap = np.zeros_like(self.temp)
+        while self.t < end - 1e-12:
+            h = min(step, end - self.t)
+            lap[1:-1] = self.temp[:-2] - 2.0 * self.temp[1:-1] + self.temp[2:]
+            lap[-1] = 2.0 * (self.temp[-2] - self.temp[-1])  # the mirror node: no flux out
+            self.temp += (self.alpha * h / (self.dx * self.dx)) * lap
+            self.t += h
+        self.t = end
 
 
 @dataclass
@@ -140,38 +183,46 @@ class Conduction:
 
 def conduct(material: str = "aluminum", thickness: float = 0.02, flame_k: float = 1000.0,
             max_ticks: int = 20_000, cells: int = CELLS) -> Conduction:
-    """The tank's wall by finite differences: node 0 at the flame, node ``cells`` the inner
-    face (a mirror node beyond it keeps it insulated), stepped at Fourier number 0.4 (the
-    last step of each tick shortened to land on it) until the inner face passes 550 K."""
-    if material not in REAL_MATERIALS:
-        raise ValueError(f"material must be one of {', '.join(REAL_MATERIALS)},"
-                         f" got {material!r}")
-    if not (math.isfinite(thickness) and thickness > 0.0):
-        raise ValueError(f"thickness must be a finite number > 0 m, got {thickness!r}")
-    if not (math.isfinite(flame_k) and flame_k > 0.0):
-        raise ValueError(f"flame_k must be a finite number > 0 K, got {flame_k!r}")
-    alpha, dx = REAL_MATERIALS[material], thickness / cells
-    temp = np.full(cells + 1, INITIAL_K)
-    temp[0] = flame_k
-    step = FOURIER * dx * dx / alpha
+    """The :class:`Wall` tick by tick (t = tick*0.1 s) until the inner face passes 550 K."""
+    wall = Wall(material, thickness, flame_k, cells)
     run = Conduction(None, None)
-    t = 0.0
     for tick in range(1, min(max_ticks, MAX_TICKS) + 1):
         end = tick * DT
-        while t < end - 1e-12:
-            h = min(step, end - t)
-            f = alpha * h / (dx * dx)
-            lap = np.empty_like(temp)
-            lap[1:-1] = temp[:-2] - 2.0 * temp[1:-1] + temp[2:]
-            lap[-1] = 2.0 * (temp[-2] - temp[-1])  # the mirror node: no flux through the face
-            lap[0] = 0.0
-            temp += f * lap
-            t += h
-        inner = float(temp[-1])
-        run.samples.append((end, inner, slab_inner_exact(end, thickness, alpha, flame_k),
-                            wall_temperature(thickness, end, alpha, flame_k, math.erf),
-                            wall_temperature(thickness, end, alpha, flame_k)))
-        if inner > IGNITION_K:
+        wall.advance(end - wall.t)
+        run.samples.append((end, wall.inner, slab_inner_exact(end, thickness, wall.alpha,
+                                                              flame_k),
+                            wall_temperature(thickness, end, wall.alpha, flame_k, math.erf),
+                            wall_temperature(thickness, end, wall.alpha, flame_k)))
+        if wall.inner > IGNITION_K:
             run.ignition_tick, run.ignition_t = tick, end
             break
     return run
+
+
+def thinnest_wall(duration: float, material: str = "aluminum", flame_k: float = 1000.0,
+                  book: bool = False) -> float:
+    """m: the thinnest wall whose inner face stays at or under 550 K through a fire of
+    ``duration`` s. The slab's answer depends on alpha*t/L^2 alone, so it is
+    ``sqrt(alpha*duration/Fo)`` with Fo the Fourier number at which the insulated face
+    reaches 550 K (bisected on the series); ``book``: the semi-infinite closed form with the
+    book's table and diffusivities, ``2*s*sqrt(alpha*duration)`` with ``book_erf(s)`` the
+    ignition's fraction."""
+    if not (flame_k > IGNITION_K and math.isfinite(duration) and duration > 0.0):
+        raise ValueError(f"need a flame over {IGNITION_K} K and a duration > 0 s, got"
+                         f" {flame_k!r}, {duration!r}")
+    table = MATERIALS if book else REAL_MATERIALS
+    if material not in table:
+        raise ValueError(f"material must be one of {', '.join(table)}, got {material!r}")
+    low, high = 1e-6, 10.0  # Fo (or s) bracketing the ignition
+    for _ in range(80):
+        mid = math.sqrt(low * high)
+        if book:
+            hot = wall_temperature(1.0, 1.0 / (4.0 * mid * mid), 1.0, flame_k) > IGNITION_K
+            low, high = (mid, high) if hot else (low, mid)
+        else:
+            hot = slab_inner_exact(mid, 1.0, 1.0, flame_k) > IGNITION_K
+            low, high = (low, mid) if hot else (mid, high)
+    alpha = table[material]
+    if book:
+        return 2.0 * low * math.sqrt(alpha * duration)
+    return math.sqrt(alpha * duration / high)

@@ -74,6 +74,33 @@ class Drop:
     win: bool
 
 
+@dataclass
+class GravityRound:
+    """GravityGame tick by tick (for a game): Start makes one, ``dropped`` is Drop pressed,
+    :meth:`tick` is one 50 ms tick and returns the stop once the ball is down."""
+
+    g: float = PLANETS["earth"]
+    box_speed: float = 25.0
+    ticks: int = 0
+    t: float = 0.0
+    drop: float = 0.0
+    altitude: float = DROP_HEIGHT
+    box: float = 0.0
+    dropped: bool = False
+
+    def tick(self) -> Drop | None:
+        self.ticks += 1
+        self.t += DT
+        self.box = self.box_speed * self.t
+        if self.dropped:
+            self.drop += DT
+            self.altitude = DROP_HEIGHT - 0.5 * self.g * self.drop * self.drop
+        if self.altitude <= 0.0:
+            return Drop(self.ticks, self.t, self.drop, self.altitude, self.box,
+                        self.box <= BALL_X <= self.box + WIN_WIDTH)
+        return None
+
+
 def gravity_drop(g: float = PLANETS["earth"], box_speed: float = 25.0,
                  drop_tick: int = 0) -> Drop:
     """GravityGame with Drop pressed after tick ``drop_tick`` (0: with Start)."""
@@ -84,17 +111,12 @@ def gravity_drop(g: float = PLANETS["earth"], box_speed: float = 25.0,
     if not (isinstance(drop_tick, int) and 0 <= drop_tick <= MAX_TICKS):
         raise ValueError(f"drop_tick must be a whole number in [0, {MAX_TICKS}], got"
                          f" {drop_tick!r}")
-    t = drop = 0.0
-    altitude = DROP_HEIGHT
-    box = 0.0
+    game = GravityRound(g, box_speed)
     for tick in range(1, 2 * MAX_TICKS + 1):
-        t += DT
-        box = box_speed * t
-        if tick > drop_tick:
-            drop += DT
-            altitude = DROP_HEIGHT - 0.5 * g * drop * drop
-        if altitude <= 0.0:
-            return Drop(tick, t, drop, altitude, box, box <= BALL_X <= box + WIN_WIDTH)
+        game.dropped = tick > drop_tick
+        stop = game.tick()
+        if stop is not None:
+            return stop
     raise ValueError("the ball never lands")  # unreachable for g > 0
 
 

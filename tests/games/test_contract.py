@@ -75,7 +75,7 @@ def test_every_event_a_game_reports_has_its_sound(name: str) -> None:
 @pytest.mark.parametrize("name", sorted(GAMES))
 def test_demo_commands_are_valid_and_the_game_declares_its_place(name: str) -> None:
     game_cls, _ = GAMES[name]
-    assert game_cls.category in ("Games", "Book programs")
+    assert game_cls.category in ("Games", "Book programs", "Book lab")
     assert 0 < game_cls.demo_ticks <= 600
     for tick, command, value in game_cls.demo:
         spec = game_cls.spec(command)

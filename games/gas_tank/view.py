@@ -1,0 +1,77 @@
+"""Gas tank, drawn: the wall in its temperatures between the flame and the gasoline, and
+its profile: finite differences against the exact slab, math.erf and the book's table."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pygame
+
+from games.engine import layout
+from games.engine import widgets as w
+from games.engine.game import View
+from physics import heat
+
+from .model import FLAME, ROUNDS, GasTank
+
+CURVES = (("slab, exact", (230, 120, 40)), ("semi-infinite, erf", (60, 120, 220)),
+          ("book's erf table", (120, 200, 120)))
+
+
+def color(k: float) -> tuple[int, int, int]:
+    f = min(max((k - heat.INITIAL_K) / (FLAME - heat.INITIAL_K), 0.0), 1.0)
+    return int(60 + 195 * f), int(60 + 80 * f * (1 - f)), int(200 * (1 - f))
+
+
+class GasTankView(View):
+    game: GasTank
+    band = 0.3
+
+    @property
+    def banner_top(self) -> float:
+        return self.band
+
+    def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        g, (width, height) = self.game, surface.get_size()
+        surface.fill((30, 30, 36))
+        wall = pygame.Rect(width // 8, height // 3, width // 6, height // 2)
+        pygame.draw.rect(surface, (250, 140, 30), (0, wall.top, wall.left, wall.height))
+        pygame.draw.rect(surface, (200, 180, 60), (wall.right, wall.top, width // 12,
+                                                    wall.height))
+        a = (heat.MATERIALS if g.book else heat.REAL_MATERIALS)[g.material]
+        xs = np.linspace(0.0, g.thickness, 41)
+        fd = g.wall.temp if g.wall is not None else None
+        curves = [[heat.slab_exact(float(x), g.t, g.thickness, a, FLAME) for x in xs],
+                  [heat.wall_temperature(float(x), g.t, a, FLAME, math.erf) if g.t else 300.0
+                   for x in xs],
+                  [heat.wall_temperature(float(x), g.t, a, FLAME) if g.t else 300.0 for x in xs]]
+        shown = fd if fd is not None else curves[2 if g.book else 0]
+        for i, k in enumerate(shown):
+            pygame.draw.rect(surface, color(float(k)), (wall.left + i * wall.width / len(shown),
+                             wall.top, wall.width / len(shown) + 1, wall.height))
+        plot = pygame.Rect(width * 4 // 10, height // 3, width * 55 // 100, height // 2)
+        layout.claim(surface, plot)
+        pygame.draw.rect(surface, (245, 245, 240), plot)
+        pygame.draw.rect(surface, (120, 120, 120), plot, 1)
+        def point(i: int, k: float) -> tuple[float, float]:
+            return (plot.left + i / 40 * plot.width,
+                    plot.bottom - (k - 250.0) / (FLAME - 250.0) * plot.height)
+        line = point(0, heat.IGNITION_K)[1]
+        pygame.draw.line(surface, (220, 40, 40), (plot.left, line), (plot.right, line), 1)
+        for curve, (_, c) in zip(curves, CURVES, strict=True):
+            pygame.draw.lines(surface, c, False, [point(i, k) for i, k in enumerate(curve)], 2)
+        for i, k in enumerate(fd if fd is not None else []):
+            pygame.draw.circle(surface, (20, 20, 20), point(i, float(k)), 3)
+        box = w.panel(surface, [f"fire {min(g.round + 1, ROUNDS)} of {ROUNDS}   score {g.score}",
+                          f"{g.material}: alpha {a:.3g} m^2/s   the fire lasts {g.duration} s",
+                          f"wall {g.units('mm', g.thickness)}   t {g.t:.1f} s   inner wall"
+                          f" {g.inner:.0f} K (ignites over 550 K)",
+                          "dots: finite differences; red line: 550 K" if not g.book else
+                          "the book's closed form with its erf table", g.last], (10, 10),
+                title=g.title)
+        self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
+        for i, (name, c) in enumerate((("finite differences (dots)", (230, 230, 230)), *CURVES)):
+            w.text(surface, name, (plot.left + 200 * i * width / 1280, plot.bottom + 8), 15, c)
+        w.text(surface, "K across the wall: flame left, gasoline right", (plot.left + 6,
+               plot.top + 4), 15, (40, 40, 40))

@@ -1,0 +1,60 @@
+"""Soldiers, drawn: the field, the line, the two rows, and every speed drawn as a histogram
+against the normal's expected counts."""
+
+from __future__ import annotations
+
+import pygame
+
+from games.engine import layout
+from games.engine import widgets as w
+from games.engine.camera import Camera
+from games.engine.game import View
+from physics.montecarlo import chi_square, histogram
+
+from .model import MEAN, ROUNDS, SD, Soldiers
+
+
+class SoldiersView(View):
+    game: Soldiers
+    band = 0.3
+
+    @property
+    def banner_top(self) -> float:
+        return self.band
+
+    def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        g, (width, height) = self.game, surface.get_size()
+        surface.fill((70, 110, 60))
+        cam = Camera.fit(pygame.Rect(0, 0, width // 2, height), -5.0, -150.0, 175.0, 5.0,
+                         margin=0.0)  # the book's panel, y down: drawn as -y
+        line = cam.to_screen(0.0, -g.line)[1]
+        pygame.draw.line(surface, (240, 240, 240), (cam.to_screen(-5, 0)[0], line),
+                         (cam.to_screen(175, 0)[0], line), 3)
+        for x, y in g.men:
+            pygame.draw.circle(surface, (210, 50, 40) if y > g.line else (240, 220, 120),
+                               cam.to_screen(x, -y), max(3.0, 3.0 * cam.scale))
+        lines = [f"round {min(g.round + 1, ROUNDS)} of {ROUNDS}   score {g.score}",
+                 f"your guess {g.guess}   past the line {g.past}   t {g.t / 10:.1f} s",
+                 f"the line {g.line} px down; the rows start at 10 and 20 px"]
+        bars = histogram(g.speeds, MEAN, SD) if g.speeds else []
+        lines.append(f"{len(g.speeds)} speeds: chi-square {chi_square(bars):.1f} on 12 bars"
+                     " (about 11 if normal)" if bars else "no speeds drawn yet")
+        box = w.panel(surface, [*lines, "the book's formula" if g.book else "the inverse fixed"],
+                      (width // 2 + 10, 10), title=g.title)
+        self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
+        plot = pygame.Rect(width // 2 + 10, box.bottom + w.px(64), width // 2 - 30,
+                           height - box.bottom - w.px(100))
+        layout.claim(surface, plot)
+        pygame.draw.rect(surface, (245, 245, 240), plot)
+        if bars:
+            top = max(max(b.count, b.expected) for b in bars)
+            width_bar = plot.width / len(bars)
+            for i, b in enumerate(bars):
+                h = b.count / top * (plot.height - 20)
+                pygame.draw.rect(surface, (90, 120, 200), (plot.left + i * width_bar + 2,
+                                 plot.bottom - h, width_bar - 4, h))
+            pdf = [(plot.left + (i + 0.5) * width_bar, plot.bottom - b.expected / top *
+                    (plot.height - 20)) for i, b in enumerate(bars)]
+            pygame.draw.lines(surface, (220, 60, 60), False, pdf, 3)
+        w.text(surface, "speeds drawn (bars) against the normal (red), mean +- 3 sd",
+               (plot.left, plot.bottom + 6), 15)

@@ -1,0 +1,67 @@
+"""Spring, drawn: the spring and its mass (RK4) with the exact solution's ghost, a plot of
+both against time, and the energy above the rest."""
+
+from __future__ import annotations
+
+import numpy as np
+import pygame
+
+from games.engine import layout
+from games.engine import widgets as w
+from games.engine.camera import Camera
+from games.engine.game import View
+from physics.spring import X
+
+from .model import ROUNDS, SpringGame
+
+TOP = 0.6  # m: the spring's anchor
+
+
+class SpringView(View):
+    game: SpringGame
+    band = 0.3
+
+    @property
+    def banner_top(self) -> float:
+        return self.band
+
+    def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
+        g, (width, height) = self.game, surface.get_size()
+        surface.fill((235, 235, 225))
+        cam = Camera.fit(pygame.Rect(0, 0, width // 3, height), -0.5, -1.4, 0.5, 0.8, margin=0.0)
+        x = g.x0 if g.q is None else float(g.q[X])
+        exact = g.trace[-1][2] if g.trace else x
+        top, bottom = cam.to_screen(0.0, TOP), cam.to_screen(0.0, x + 0.06)
+        pygame.draw.line(surface, (60, 60, 60), cam.to_screen(-0.2, TOP),
+                         cam.to_screen(0.2, TOP), 6)
+        zig = [(top[0] + (12 if i % 2 else -12) * (0 < i < 24),
+                top[1] + i / 24 * (bottom[1] - top[1])) for i in range(25)]
+        pygame.draw.lines(surface, (90, 90, 110), False, zig, 3)
+        for pos, color, fill in ((exact, (60, 120, 220), 2), (x, (40, 40, 40), 0)):
+            c = cam.to_screen(0.0, pos)
+            pygame.draw.rect(surface, color, (c[0] - 24, c[1] - 18, 48, 36), fill)
+        rest = cam.to_screen(0.0, g.model.equilibrium_m)[1]
+        pygame.draw.line(surface, (60, 180, 90), (cam.to_screen(-0.4, 0)[0], rest),
+                         (cam.to_screen(0.4, 0)[0], rest), 2)
+        energy = g.energy()
+        lines = [f"mass {g.units('kg', g.model.mass, 2)}   k {g.model.stiffness} N/m   damping"
+                 f" {g.damping:.2f} kg/s", f"t {g.t:.2f} s   energy above rest {energy:.4f} J"]
+        lines += ["the book's SpringSimulator: Space is Reset (x back, v kept)"] if g.book else [
+            f"spring {min(g.round + 1, ROUNDS)} of {ROUNDS}   total {g.total:.2f} s"
+            + (f"   last {g.last:.2f} s" if g.last is not None else ""),
+            f"critical damping 2*sqrt(k*m) = {g.critical:.2f} kg/s"]
+        error = abs(g.trace[-1][1] - g.trace[-1][2]) if g.trace else 0.0
+        lines.append(f"RK4 (black) less the exact x (blue): {g.units('mm', error, 4)}")
+        box = w.panel(surface, lines, (width // 3 + 10, 10), title=g.title)
+        self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
+        plot = pygame.Rect(width // 3 + 10, box.bottom + w.px(64), width * 2 // 3 - 30,
+                           height // 2)
+        layout.claim(surface, plot)
+        pygame.draw.rect(surface, (250, 250, 245), plot)
+        pygame.draw.rect(surface, (120, 120, 120), plot, 1)
+        if len(g.trace) > 1:  # x against t: RK4 dark, exact blue, the rest in the middle
+            ts, *series = np.array(g.trace).T
+            xs = plot.left + ts / max(ts[-1], 4.0) * plot.width
+            for ys, color in zip(series[::-1], ((60, 120, 220), (30, 30, 30)), strict=True):
+                ys = plot.centery - (ys - g.model.equilibrium_m) / 0.6 * plot.height
+                pygame.draw.lines(surface, color, False, np.column_stack((xs, ys)).tolist(), 2)
