@@ -43,6 +43,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
 
 ERF_TABLE = (0.0, 0.1125, 0.2227, 0.3286, 0.4284, 0.5205, 0.6039, 0.6778, 0.7421, 0.7969,
              0.8427, 0.8802, 0.9103, 0.9340, 0.9523, 0.9661, 0.9764, 0.9838, 0.9891, 0.9928,
@@ -114,18 +117,25 @@ REAL_MATERIALS = {"aluminum": 97.1e-6, "steel": 17.7e-6, "stainless": 3.95e-6,
 CELLS, FOURIER = 40, 0.4
 
 
-def slab_exact(x: float, t: float, thickness: float, alpha: float, flame_k: float) -> float:
-    """K at depth ``x`` m of a slab ``thickness`` m thick, insulated at its inner face, whose
-    outer face has been at ``flame_k`` for ``t`` s (the Fourier series, summed until its
-    terms vanish)."""
+def slab_profile(xs: FloatArray, t: float, thickness: float, alpha: float,
+                 flame_k: float) -> FloatArray:
+    """K at the depths ``xs`` m of a slab ``thickness`` m thick, insulated at its inner
+    face, whose outer face has been at ``flame_k`` for ``t`` s (the Fourier series, summed
+    until its terms vanish)."""
     if t <= 0.0:
-        return flame_k if x == 0.0 else INITIAL_K
+        return np.where(xs == 0.0, flame_k, INITIAL_K)
     lam = math.pi / (2.0 * thickness)
     terms = max(2, int(math.sqrt(40.0 / (alpha * t)) / (2.0 * lam)) + 2)
-    odd = 2 * np.arange(terms) + 1
-    u = float(np.sum(4.0 / (odd * math.pi) * np.sin(odd * lam * x)
-                     * np.exp(-alpha * (odd * lam) ** 2 * t)))
-    return flame_k + (INITIAL_K - flame_k) * u
+    odd = (2 * np.arange(terms) + 1)[:, None]
+    u = np.sum(4.0 / (odd * math.pi) * np.sin(odd * lam * xs[None, :])
+               * np.exp(-alpha * (odd * lam) ** 2 * t), axis=0)
+    out: FloatArray = flame_k + (INITIAL_K - flame_k) * u
+    return out
+
+
+def slab_exact(x: float, t: float, thickness: float, alpha: float, flame_k: float) -> float:
+    """K at depth ``x`` m (:func:`slab_profile` at one depth)."""
+    return float(slab_profile(np.array([x]), t, thickness, alpha, flame_k)[0])
 
 
 def slab_inner_exact(t: float, thickness: float, alpha: float, flame_k: float) -> float:

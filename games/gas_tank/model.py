@@ -29,7 +29,8 @@ class GasTank(Game):
         "safe": Tone(660.0, 0.3, 0.4, sweep=300.0)}
     how_to_play = ("Up/Down set the wall, Space lights the fire. Thinner scores more, but if"
                    " the inner wall passes 550 K the gasoline ignites: 0.",
-                   "A fire plays in 6 s whatever its length: the clock shows its time.")
+                   "A fire plays in 6 s whatever its length (a thin wall's, slower): the clock"
+                   " shows its time.")
     demo, demo_ticks = ((3, "light", None),), 70
 
     def setup(self, seed: int) -> None:
@@ -55,10 +56,9 @@ class GasTank(Game):
     @property
     def inner(self) -> float:
         """K at the inner wall now."""
-        if self.book:
-            alpha = heat.MATERIALS[self.material]
-            return heat.wall_temperature(self.thickness, self.t, alpha, FLAME) if self.t else \
-                heat.INITIAL_K
+        if self.book and self.t:
+            return heat.wall_temperature(self.thickness, self.t, heat.MATERIALS[self.material],
+                                         FLAME)
         return self.wall.inner if self.wall is not None else heat.INITIAL_K
 
     def command(self, name: str, value: CommandValue) -> None:
@@ -74,6 +74,8 @@ class GasTank(Game):
             self.thickness = min(max(self.thickness + 0.01 * turn * dt, THICK[0]), THICK[1])
             return
         step = self.duration / TICKS_A_FIRE
+        if self.wall is not None:  # a wall far under par heats through in 30 ticks or more
+            step = min(step, 0.01 * self.thickness ** 2 / self.wall.alpha)
         self.t = min(self.t + step, self.duration)
         if self.wall is not None:
             self.wall.advance(step)

@@ -41,14 +41,13 @@ class GasTankView(View):
                                                     wall.height))
         a = (heat.MATERIALS if g.book else heat.REAL_MATERIALS)[g.material]
         xs = np.linspace(0.0, g.thickness, 41)
-        fd = g.wall.temp if g.wall is not None else None
-        curves = [[heat.slab_exact(float(x), g.t, g.thickness, a, FLAME) for x in xs],
-                  [heat.wall_temperature(float(x), g.t, a, FLAME, math.erf) if g.t else 300.0
-                   for x in xs],
-                  [heat.wall_temperature(float(x), g.t, a, FLAME) if g.t else 300.0 for x in xs]]
-        shown = fd if fd is not None else curves[2 if g.book else 0]
+        fd = [] if g.wall is None else g.wall.temp.tolist()
+        curves = [heat.slab_profile(xs, g.t, g.thickness, a, FLAME).tolist(), *(
+            [heat.wall_temperature(float(x), g.t, a, FLAME, erf) if g.t else 300.0 for x in xs]
+            for erf in (math.erf, heat.book_erf))]
+        shown = fd or curves[2 if g.book else 0]
         for i, k in enumerate(shown):
-            pygame.draw.rect(surface, color(float(k)), (wall.left + i * wall.width / len(shown),
+            pygame.draw.rect(surface, color(k), (wall.left + i * wall.width / len(shown),
                              wall.top, wall.width / len(shown) + 1, wall.height))
         plot = pygame.Rect(width * 4 // 10, height // 3, width * 55 // 100, height // 2)
         layout.claim(surface, plot)
@@ -57,12 +56,12 @@ class GasTankView(View):
         def point(i: int, k: float) -> tuple[float, float]:
             return (plot.left + i / 40 * plot.width,
                     plot.bottom - (k - 250.0) / (FLAME - 250.0) * plot.height)
-        line = point(0, heat.IGNITION_K)[1]
-        pygame.draw.line(surface, (220, 40, 40), (plot.left, line), (plot.right, line), 1)
+        pygame.draw.lines(surface, (220, 40, 40), False, [point(i, heat.IGNITION_K) for i in
+                                                          (0, 40)])
         for curve, (_, c) in zip(curves, CURVES, strict=True):
             pygame.draw.lines(surface, c, False, [point(i, k) for i, k in enumerate(curve)], 2)
-        for i, k in enumerate(fd if fd is not None else []):
-            pygame.draw.circle(surface, (20, 20, 20), point(i, float(k)), 3)
+        for i, k in enumerate(fd):
+            pygame.draw.circle(surface, (20, 20, 20), point(i, k), 3)
         box = w.panel(surface, [f"fire {min(g.round + 1, ROUNDS)} of {ROUNDS}   score {g.score}",
                           f"{g.material}: alpha {a:.3g} m^2/s   the fire lasts {g.duration} s",
                           f"wall {g.units('mm', g.thickness)}   t {g.t:.1f} s   inner wall"

@@ -13,7 +13,7 @@ from games.engine.commands import CommandSpec, CommandValue
 from games.engine.game import UNITS, Game, Score, SettingSpec, Tone
 from physics.montecarlo import pi_band
 
-ROUNDS, RATE, MOST, SHOWN = 3, 25, 20_000, 3000  # rounds, points a tick, the cap, drawn
+ROUNDS, RATE, MOST = 3, 25, 20_000  # rounds, points a tick, the most a round
 
 
 class MonteCarloPi(Game):
@@ -40,7 +40,7 @@ class MonteCarloPi(Game):
         self.seed_round = self.rng.randrange(2 ** 32)  # estimate_pi(n, this) draws the same
         self.draws = random.Random(self.seed_round)
         self.n = self.inside = 0
-        self.points: list[tuple[float, float, bool]] = []  # the newest, drawn
+        self.points: list[tuple[float, float, bool]] = []  # every point, drawn
         self.path: list[tuple[int, float]] = []  # (N, estimate) a tick, drawn
 
     @property
@@ -68,7 +68,6 @@ class MonteCarloPi(Game):
             hit = (x - 0.5) ** 2 + (y - 0.5) ** 2 <= 0.25
             self.n, self.inside = self.n + 1, self.inside + hit
             self.points.append((x, y, hit))
-        del self.points[:-SHOWN]
         self.path.append((self.n, self.estimate))
         if self.n >= (10 if self.book else MOST):
             self._call()

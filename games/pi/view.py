@@ -19,6 +19,24 @@ from .model import ROUNDS, MonteCarloPi
 class PiView(View):
     game: MonteCarloPi
     band = 0.3
+    _image: tuple[tuple[int, int], pygame.Surface, int] | None = None
+    """(size and round, the square with its points, the points drawn on it)"""
+
+    def _square(self, side: int) -> pygame.Surface:
+        """The square with every point: a new point is drawn once, onto the kept image."""
+        g = self.game
+        key = (side, g.seed_round)
+        if self._image is None or self._image[0] != key or self._image[2] > g.n:
+            image = pygame.Surface((side, side))
+            image.fill((240, 240, 235))
+            pygame.draw.circle(image, (200, 200, 220), (side / 2, side / 2), side / 2, 2)
+            self._image = key, image, 0
+        _, image, drawn = self._image
+        for x, y, hit in g.points[drawn:]:
+            image.fill((220, 50, 50) if hit else (40, 90, 200),
+                       (int(x * side), int((1.0 - y) * side), 2, 2))
+        self._image = key, image, g.n
+        return image
 
     @property
     def banner_top(self) -> float:
@@ -30,16 +48,11 @@ class PiView(View):
         box = w.panel(surface, [f"round {min(g.round + 1, ROUNDS)} of {ROUNDS}   score {g.score}",
                           f"points {g.n}   inside {g.inside}   pi ~ {g.estimate:.5f}",
                           f"standard error {g.band:.5f}   off by {g.estimate - math.pi:+.5f}",
-                          *([f"last: {g.last}"] if g.last else [])], (10, 10), title=g.title)
+                          f"last: {g.last or '-'}"], (10, 10), title=g.title)
         self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
         top = box.bottom + w.px(64)
         side = min(width // 2 - 20, height - top - w.px(30))
-        square = pygame.Rect(10, top, side, side)
-        pygame.draw.rect(surface, (240, 240, 235), square)
-        pygame.draw.circle(surface, (200, 200, 220), square.center, side / 2, 2)
-        for x, y, hit in g.points:
-            surface.fill((220, 50, 50) if hit else (40, 90, 200),
-                         (int(square.left + x * side), int(square.bottom - y * side), 2, 2))
+        surface.blit(self._square(side), (10, top))
         plot = pygame.Rect(width // 2 + 10, top, width // 2 - 30, side)
         layout.claim(surface, plot)
         pygame.draw.rect(surface, (245, 245, 240), plot)

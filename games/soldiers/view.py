@@ -9,7 +9,7 @@ from games.engine import layout
 from games.engine import widgets as w
 from games.engine.camera import Camera
 from games.engine.game import View
-from physics.montecarlo import chi_square, histogram
+from physics.montecarlo import Bin, chi_square, histogram
 
 from .model import MEAN, ROUNDS, SD, Soldiers
 
@@ -17,6 +17,7 @@ from .model import MEAN, ROUNDS, SD, Soldiers
 class SoldiersView(View):
     game: Soldiers
     band = 0.3
+    _bars: tuple[tuple[int, int], list[Bin]] = ((0, -1), [])
 
     @property
     def banner_top(self) -> float:
@@ -36,7 +37,14 @@ class SoldiersView(View):
         lines = [f"round {min(g.round + 1, ROUNDS)} of {ROUNDS}   score {g.score}",
                  f"your guess {g.guess}   past the line {g.past}   t {g.t / 10:.1f} s",
                  f"the line {g.line} px down; the rows start at 10 and 20 px"]
-        bars = histogram(g.speeds, MEAN, SD) if g.speeds else []
+        (game, seen), bars = self._bars  # binned once: a second's new draws added to the bars
+        if game != id(g.speeds) or seen > len(g.speeds):
+            seen, bars = 0, []
+        if len(g.speeds) > seen:
+            new = histogram(g.speeds[seen:], MEAN, SD)
+            bars = [Bin(b.low, b.high, b.count + n.count, b.expected + n.expected)
+                    for b, n in zip(bars, new, strict=True)] if bars else new
+        self._bars = (id(g.speeds), len(g.speeds)), bars
         lines.append(f"{len(g.speeds)} speeds: chi-square {chi_square(bars):.1f} on 12 bars"
                      " (about 11 if normal)" if bars else "no speeds drawn yet")
         box = w.panel(surface, [*lines, "the book's formula" if g.book else "the inverse fixed"],
