@@ -266,12 +266,22 @@ class View(ABC):
     @property
     def banner_top(self) -> float:
         """Where the banner's top goes, as a fraction of the height: somewhere the view has
-        nothing the player needs (a view overrides it; it may depend on the state)."""
-        return 0.3
+        nothing the player needs (a view overrides it, or calls :meth:`banner_under`; it may
+        depend on the state)."""
+        return self._banner_at
+
+    def banner_under(self, rect: pygame.Rect, height: int) -> int:
+        """Keep the banner's room just under ``rect`` (a panel at the top of a frame
+        ``height`` px tall): the banner goes there, and the y returned is where what the
+        view draws next (a plot) may start, under that room."""
+        from . import widgets  # the widgets import the engine's drawing: only when drawn
+        self._banner_at = (rect.bottom + widgets.px(6)) / height
+        return rect.bottom + widgets.px(64)
 
     def __init__(self, game: Game) -> None:
         self.game = game
         self._layers: list[Retained] = []
+        self._banner_at = 0.3
 
     def retained(self) -> Retained:
         """A still layer of this view that draws only what changed (engine/retained.py): the

@@ -26,11 +26,6 @@ def color(k: float) -> tuple[int, int, int]:
 
 class GasTankView(View):
     game: GasTank
-    band = 0.3
-
-    @property
-    def banner_top(self) -> float:
-        return self.band
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g, (width, height) = self.game, surface.get_size()
@@ -69,7 +64,7 @@ class GasTankView(View):
                           "dots: finite differences; red line: 550 K" if not g.book else
                           "the book's closed form with its erf table", g.last], (10, 10),
                 title=g.title)
-        self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
+        self.banner_under(box, height)
         for i, (name, c) in enumerate((("finite differences (dots)", (230, 230, 230)), *CURVES)):
             w.text(surface, name, (plot.left + 200 * i * width / 1280, plot.bottom + 8), 15, c)
         w.text(surface, "K across the wall: flame left, gasoline right", (plot.left + 6,

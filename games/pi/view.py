@@ -18,7 +18,6 @@ from .model import ROUNDS, MonteCarloPi
 
 class PiView(View):
     game: MonteCarloPi
-    band = 0.3
     _image: tuple[tuple[int, int], pygame.Surface, int] | None = None
     """(size and round, the square with its points, the points drawn on it)"""
 
@@ -38,10 +37,6 @@ class PiView(View):
         self._image = key, image, g.n
         return image
 
-    @property
-    def banner_top(self) -> float:
-        return self.band
-
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g, (width, height) = self.game, surface.get_size()
         surface.fill((25, 25, 35))
@@ -49,8 +44,7 @@ class PiView(View):
                           f"points {g.n}   inside {g.inside}   pi ~ {g.estimate:.5f}",
                           f"standard error {g.band:.5f}   off by {g.estimate - math.pi:+.5f}",
                           f"last: {g.last or '-'}"], (10, 10), title=g.title)
-        self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
-        top = box.bottom + w.px(64)
+        top = self.banner_under(box, height)
         side = min(width // 2 - 20, height - top - w.px(30))
         surface.blit(self._square(side), (10, top))
         plot = pygame.Rect(width // 2 + 10, top, width // 2 - 30, side)

@@ -16,12 +16,7 @@ from .model import MEAN, ROUNDS, SD, Soldiers
 
 class SoldiersView(View):
     game: Soldiers
-    band = 0.3
     _bars: tuple[tuple[int, int], list[Bin]] = ((0, -1), [])
-
-    @property
-    def banner_top(self) -> float:
-        return self.band
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g, (width, height) = self.game, surface.get_size()
@@ -49,19 +44,18 @@ class SoldiersView(View):
                      " (about 11 if normal)" if bars else "no speeds drawn yet")
         box = w.panel(surface, [*lines, "the book's formula" if g.book else "the inverse fixed"],
                       (width // 2 + 10, 10), title=g.title)
-        self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
-        plot = pygame.Rect(width // 2 + 10, box.bottom + w.px(64), width // 2 - 30,
-                           height - box.bottom - w.px(100))
+        top = self.banner_under(box, height)
+        plot = pygame.Rect(width // 2 + 10, top, width // 2 - 30, height - top - w.px(36))
         layout.claim(surface, plot)
         pygame.draw.rect(surface, (245, 245, 240), plot)
         if bars:
-            top = max(max(b.count, b.expected) for b in bars)
+            most = max(max(b.count, b.expected) for b in bars)
             width_bar = plot.width / len(bars)
             for i, b in enumerate(bars):
-                h = b.count / top * (plot.height - 20)
+                h = b.count / most * (plot.height - 20)
                 pygame.draw.rect(surface, (90, 120, 200), (plot.left + i * width_bar + 2,
                                  plot.bottom - h, width_bar - 4, h))
-            pdf = [(plot.left + (i + 0.5) * width_bar, plot.bottom - b.expected / top *
+            pdf = [(plot.left + (i + 0.5) * width_bar, plot.bottom - b.expected / most *
                     (plot.height - 20)) for i, b in enumerate(bars)]
             pygame.draw.lines(surface, (220, 60, 60), False, pdf, 3)
         w.text(surface, "speeds drawn (bars) against the normal (red), mean +- 3 sd",

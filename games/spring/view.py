@@ -19,11 +19,6 @@ TOP = 0.6  # m: the spring's anchor
 
 class SpringView(View):
     game: SpringGame
-    band = 0.3
-
-    @property
-    def banner_top(self) -> float:
-        return self.band
 
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g, (width, height) = self.game, surface.get_size()
@@ -53,8 +48,7 @@ class SpringView(View):
         error = abs(g.trace[-1][1] - g.trace[-1][2]) if g.trace else 0.0
         lines.append(f"RK4 (black) less the exact x (blue): {g.units('mm', error, 4)}")
         box = w.panel(surface, lines, (width // 3 + 10, 10), title=g.title)
-        self.band = (box.bottom + w.px(6)) / height  # the banner's room, under the panel
-        plot = pygame.Rect(width // 3 + 10, box.bottom + w.px(64), width * 2 // 3 - 30,
+        plot = pygame.Rect(width // 3 + 10, self.banner_under(box, height), width * 2 // 3 - 30,
                            height // 2)
         layout.claim(surface, plot)
         pygame.draw.rect(surface, (250, 250, 245), plot)
