@@ -65,7 +65,8 @@ class GasTankView(View):
                           "the book's closed form with its erf table", g.last], (10, 10),
                 title=g.title)
         self.banner_under(box, height)
-        for i, (name, c) in enumerate((("finite differences (dots)", (230, 230, 230)), *CURVES)):
+        for i, (name, c) in enumerate([("finite differences (dots)", (230, 230, 230)),
+                                       *CURVES][g.book:]):  # the book's run has no dots
             w.text(surface, name, (plot.left + 200 * i * width / 1280, plot.bottom + 8), 15, c)
         w.text(surface, "K across the wall: flame left, gasoline right", (plot.left + 6,
                plot.top + 4), 15, (40, 40, 40))

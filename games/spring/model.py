@@ -32,7 +32,7 @@ class SpringGame(Game):
                                          "late": Tone(150.0, 0.3, 0.4, noise=0.3)}
     how_to_play = ("Left/Right set the damping, Space releases the mass: settle it within"
                    " 5 mm as fast as you can. Too little rings, too much creeps.",
-                   "The white mass is RK4, the blue ghost the exact solution.")
+                   "The dark mass is RK4, the blue outline the exact solution.")
     demo, demo_ticks = ((2, "damp_up", True), (30, "damp_up", False), (32, "release", None)), 90
 
     def setup(self, seed: int) -> None:
@@ -59,17 +59,14 @@ class SpringGame(Game):
         return not self.book and self.round == ROUNDS
 
     def command(self, name: str, value: CommandValue) -> None:
-        if name != "release":
+        if name != "release" or self.finished or (self.q is not None and not self.book):
             return
-        if self.book:  # Reset: x back to 0.4, v kept (the book's quirk)
-            assert self.q is not None
-            self.v0 = float(self.q[V])
-            self.q, self.t, self.trace = np.array([self.v0, self.x0]), 0.0, []
-            self.events.append("release")
-        elif self.q is None and not self.finished:
+        # a release from rest; in the book, Reset: x back to 0.4 with v kept (its quirk)
+        self.v0 = 0.0 if self.q is None else float(self.q[V])
+        if not self.book:
             self.model = Spring(self.model.mass, self.damping, self.model.stiffness)
-            self.q, self.t, self.trace = np.array([0.0, self.x0]), 0.0, []
-            self.events.append("release")
+        self.q, self.t, self.trace = np.array([self.v0, self.x0]), 0.0, []
+        self.events.append("release")
 
     def advance(self, dt: float) -> None:
         if self.q is None:
@@ -79,6 +76,7 @@ class SpringGame(Game):
         self.q, self.t = rk4_step(self.model.rhs, self.t, self.q, dt), self.t + dt
         exact = self.model.exact(self.t, self.x0, self.v0)[1]
         self.trace.append((self.t, float(self.q[X]), exact))
+        del self.trace[:-600]  # the last 30 s, drawn (the book's spring runs until Reset)
         settled = self.energy() <= 0.5 * self.model.stiffness * SETTLED * SETTLED
         if self.book or not (settled or self.t >= LIMIT):
             return

@@ -3,6 +3,8 @@ both against time, and the energy above the rest."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pygame
 
@@ -23,7 +25,10 @@ class SpringView(View):
     def draw(self, surface: pygame.Surface, alpha: float = 1.0) -> None:
         g, (width, height) = self.game, surface.get_size()
         surface.fill((235, 235, 225))
-        cam = Camera.fit(pygame.Rect(0, 0, width // 3, height), -0.5, -1.4, 0.5, 0.8, margin=0.0)
+        reach = math.sqrt(2.0 * max(g.energy(), 0.0) / g.model.stiffness) + 0.1  # m from rest
+        low, rest = min(-1.4, g.model.equilibrium_m - reach), g.model.equilibrium_m
+        cam = Camera.fit(pygame.Rect(0, 0, width // 3, height), -0.3, low, 0.3,
+                         max(0.8, rest + reach), margin=0.0)
         x = g.x0 if g.q is None else float(g.q[X])
         exact = g.trace[-1][2] if g.trace else x
         top, bottom = cam.to_screen(0.0, TOP), cam.to_screen(0.0, x + 0.06)
@@ -35,9 +40,8 @@ class SpringView(View):
         for pos, color, fill in ((exact, (60, 120, 220), 2), (x, (40, 40, 40), 0)):
             c = cam.to_screen(0.0, pos)
             pygame.draw.rect(surface, color, (c[0] - 24, c[1] - 18, 48, 36), fill)
-        rest = cam.to_screen(0.0, g.model.equilibrium_m)[1]
-        pygame.draw.line(surface, (60, 180, 90), (cam.to_screen(-0.4, 0)[0], rest),
-                         (cam.to_screen(0.4, 0)[0], rest), 2)
+        pygame.draw.line(surface, (60, 180, 90), cam.to_screen(-0.25, rest),
+                         cam.to_screen(0.25, rest), 2)
         energy = g.energy()
         lines = [f"mass {g.units('kg', g.model.mass, 2)}   k {g.model.stiffness} N/m   damping"
                  f" {g.damping:.2f} kg/s", f"t {g.t:.2f} s   energy above rest {energy:.4f} J"]
@@ -55,7 +59,10 @@ class SpringView(View):
         pygame.draw.rect(surface, (120, 120, 120), plot, 1)
         if len(g.trace) > 1:  # x against t: RK4 dark, exact blue, the rest in the middle
             ts, *series = np.array(g.trace).T
-            xs = plot.left + ts / max(ts[-1], 4.0) * plot.width
+            xs = plot.left + (ts - ts[0]) / max(ts[-1] - ts[0], 4.0) * plot.width
+            span = 2.2 * max(np.abs(np.array(series) - rest).max(), 0.01)
+            surface.set_clip(plot)
             for ys, color in zip(series[::-1], ((60, 120, 220), (30, 30, 30)), strict=True):
-                ys = plot.centery - (ys - g.model.equilibrium_m) / 0.6 * plot.height
+                ys = plot.centery - (ys - rest) / span * plot.height
                 pygame.draw.lines(surface, color, False, np.column_stack((xs, ys)).tolist(), 2)
+            surface.set_clip(None)
