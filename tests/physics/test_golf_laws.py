@@ -66,7 +66,9 @@ def test_thinner_air_lowers_drag_and_lift_in_proportion(speed: float, spin_ratio
     re_hi = re_lo * hi / lo
     cd_lo, cd_hi = (g.drag_coefficient(spin_ratio, re) for re in (re_lo, re_hi))
     assert drag_lo == pytest.approx(drag_hi * lo * cd_lo / (hi * cd_hi), rel=1e-6)
-    assert cd_lo >= cd_hi  # a lower Re is never less drag per unit of dynamic pressure
+    # a lower Re is never less drag per unit of dynamic pressure (to the rounding of
+    # re_lo * hi / lo, which for equal densities can be an ulp off re_lo)
+    assert cd_lo >= cd_hi * (1.0 - 1e-12)
     if re_lo > 1.5e5:
         assert cd_lo == pytest.approx(cd_hi, rel=1e-3)  # flat: drag in proportion
     assert lift_lo == pytest.approx(lift_hi * lo / hi, rel=1e-12)
