@@ -29,7 +29,8 @@ changes, each named:
 
 * the slide is the closed form to the instant it stops, ``t = v0/(mu*g)``,
   ``x = v0^2/(2*mu*g)`` (no tick past the stop), in 2-D for a puck moving any way;
-* pucks of 2-5/16 in (58.7 mm across, 0.35 kg) knock each other along their line of centres
+* pucks of 2-5/16 in (58.7 mm across; 0.35 kg, about a table weight's, which cancels between
+  equal pucks) knock each other along their line of centres
   with collision.py's impulse (restitution 0.8, my estimate; no friction between them);
 * the scoring zones of table shuffleboard (Wikipedia, "Table shuffleboard", 2007: lines
   8 in from the end, 8 in more, and a "1" zone four times as long): a puck scores a zone only
