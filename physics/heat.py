@@ -33,7 +33,7 @@ Example, the defaults (0.02 m, a 1000 K flame)::
     >>> conduct("aluminum").ignition_tick, conduct("concrete").ignition_tick
     (12, 1598)
 
-Copy: this file alone (numpy is its only need).
+Copy: this file with roots.py (numpy is its only other need).
 """
 
 from __future__ import annotations
@@ -44,6 +44,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
+
+from .roots import sign_change
 
 FloatArray = NDArray[np.float64]
 
@@ -214,25 +216,23 @@ def thinnest_wall(duration: float, material: str = "aluminum", flame_k: float = 
     """m: the thinnest wall whose inner face stays at or under 550 K through a fire of
     ``duration`` s. The slab's answer depends on alpha*t/L^2 alone, so it is
     ``sqrt(alpha*duration/Fo)`` with Fo the Fourier number at which the insulated face
-    reaches 550 K (bisected on the series); ``book``: the semi-infinite closed form with the
-    book's table and diffusivities, ``2*s*sqrt(alpha*duration)`` with ``book_erf(s)`` the
-    ignition's fraction."""
+    reaches 550 K (found on the series by roots.sign_change); ``book``: the semi-infinite
+    closed form with the book's table and diffusivities, ``2*s*sqrt(alpha*duration)`` with
+    ``book_erf(s)`` the ignition's fraction."""
     if not (flame_k > IGNITION_K and math.isfinite(duration) and duration > 0.0):
         raise ValueError(f"need a flame over {IGNITION_K} K and a duration > 0 s, got"
                          f" {flame_k!r}, {duration!r}")
     table = MATERIALS if book else REAL_MATERIALS
     if material not in table:
         raise ValueError(f"material must be one of {', '.join(table)}, got {material!r}")
-    low, high = 1e-6, 10.0  # Fo (or s) bracketing the ignition
-    for _ in range(80):
-        mid = math.sqrt(low * high)
-        if book:
-            hot = wall_temperature(1.0, 1.0 / (4.0 * mid * mid), 1.0, flame_k) > IGNITION_K
-            low, high = (mid, high) if hot else (low, mid)
-        else:
-            hot = slab_inner_exact(mid, 1.0, 1.0, flame_k) > IGNITION_K
-            low, high = (low, mid) if hot else (mid, high)
     alpha = table[material]
-    if book:
-        return 2.0 * low * math.sqrt(alpha * duration)
-    return math.sqrt(alpha * duration / high)
+    if book:  # s, where the book's T(s) = Tb + (Ti - Tb)*book_erf(s) falls to 550 K
+        def over(s: float) -> float:
+            return flame_k + (INITIAL_K - flame_k) * book_erf(s) - IGNITION_K
+        s = sign_change(over, 0.0, over(0.0), 3.0, over(3.0), 1e-13)
+        return 2.0 * s * math.sqrt(alpha * duration)
+
+    def hot(fo: float) -> float:  # the insulated face's excess over 550 K at Fourier number fo
+        return slab_inner_exact(fo, 1.0, 1.0, flame_k) - IGNITION_K
+    fo = sign_change(hot, 1e-6, hot(1e-6), 10.0, hot(10.0), 1e-13)
+    return math.sqrt(alpha * duration / fo)

@@ -41,6 +41,8 @@ def kill_time(radius_cm: float = 35.0, power: float = 7.5e6, absorption: float =
     return 10000.0 * (math.pi * radius_cm * radius_cm) / (absorption * power)
 
 
+HIT_BOX_SHIFT = 10.0
+"""px: how far above the plane it draws (at y = 20) LaserSimulator's hit box starts (y = 10)"""
 THRESHOLD = 10000.0
 """J/cm^2 of absorbed energy that destroys the target"""
 

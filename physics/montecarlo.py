@@ -121,16 +121,19 @@ class PiEstimate:
     samples: int
 
 
+def pi_point(rng: random.Random) -> tuple[float, float, bool]:
+    """One of PiEstimator's points, uniform in the unit square, and whether it falls in the
+    circle of radius 0.5 about (0.5, 0.5)."""
+    x, y = rng.random(), rng.random()
+    return x, y, (x - 0.5) ** 2 + (y - 0.5) ** 2 <= 0.25
+
+
 def estimate_pi(n: int = 10, seed: int = 0) -> PiEstimate:
     """PiEstimator's estimate after ``n`` points from a generator seeded with ``seed``."""
     if not 1 <= n <= 10_000_000:
         raise ValueError(f"n must be in [1, 10,000,000], got {n!r}")
     rng = random.Random(seed)
-    inside = 0
-    for _ in range(n):
-        x, y = rng.random(), rng.random()
-        if (x - 0.5) ** 2 + (y - 0.5) ** 2 <= 0.25:
-            inside += 1
+    inside = sum(pi_point(rng)[2] for _ in range(n))
     return PiEstimate(4.0 * inside / n, inside, n)
 
 
@@ -185,9 +188,7 @@ def pi_convergence(n: int, seed: int = 0) -> list[tuple[int, float, float]]:
     rng, inside, out = random.Random(seed), 0, []
     done = 0
     for mark in marks:
-        for _ in range(mark - done):
-            x, y = rng.random(), rng.random()
-            inside += (x - 0.5) ** 2 + (y - 0.5) ** 2 <= 0.25
+        inside += sum(pi_point(rng)[2] for _ in range(mark - done))
         done = mark
         out.append((mark, 4.0 * inside / mark, pi_band(mark)))
     return out

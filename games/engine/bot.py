@@ -93,6 +93,25 @@ class Bot(Generic[G]):
         return score(self.game) <= goal
 
 
+def idle(ticks: int) -> Plan:
+    """``ticks`` ticks with no commands."""
+    return [[] for _ in range(ticks)]
+
+
+def presses(name: str, *gaps: int) -> Plan:
+    """``name`` pressed, then pressed again ``gap`` ticks after the press before, for each
+    gap: a meter started and stopped is ``presses("shoot", 40)``."""
+    plan: Plan = [[(name, None)]]
+    for gap in gaps:
+        plan += [*idle(gap - 1), [(name, None)]]
+    return plan
+
+
+def held(name: str, ticks: int) -> Plan:
+    """The hold command ``name`` down for ``ticks`` ticks, then up (no ticks for 0)."""
+    return [[(name, True)], *idle(ticks - 1), [(name, False)]] if ticks > 0 else []
+
+
 def random_command(rng: random.Random, spec: CommandSpec) -> Command:
     """A valid value for ``spec`` (a press; a hold down or up; a number in its range)."""
     if spec.kind == "press":

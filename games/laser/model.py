@@ -76,7 +76,7 @@ class Laser(Game):
         firing = "fire" in self.holds
         if self.book:  # the hit box: the icon's, 10 px above where it is drawn
             inside = abs(self.aim[0] - x) <= ICON[0] / 2 and 0 <= self.aim[1] - (
-                y - ICON[1] / 2 + 10.0) <= ICON[1]
+                y - ICON[1] / 2 + laser.HIT_BOX_SHIFT) <= ICON[1]
             self.dose = self.dose + dt if firing and inside else 0.0
             killed = self.dose > self.t_kill
         else:

@@ -11,7 +11,7 @@ from typing import ClassVar
 
 from games.engine.commands import CommandSpec, CommandValue
 from games.engine.game import UNITS, Game, Score, SettingSpec, Tone
-from physics.montecarlo import pi_band
+from physics.montecarlo import pi_band, pi_point
 
 ROUNDS, RATE, MOST = 3, 25, 20_000  # rounds, points a tick, the most a round
 
@@ -64,10 +64,9 @@ class MonteCarloPi(Game):
         if not self.raining:
             return
         for _ in range(1 if self.book else RATE):
-            x, y = self.draws.random(), self.draws.random()
-            hit = (x - 0.5) ** 2 + (y - 0.5) ** 2 <= 0.25
-            self.n, self.inside = self.n + 1, self.inside + hit
-            self.points.append((x, y, hit))
+            point = pi_point(self.draws)
+            self.n, self.inside = self.n + 1, self.inside + point[2]
+            self.points.append(point)
         self.path.append((self.n, self.estimate))
         if self.n >= (10 if self.book else MOST):
             self._call()

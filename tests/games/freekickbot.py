@@ -10,7 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from games.engine.bot import Bot, Plan, write_golden
+from games.engine.bot import Bot, Plan, presses, write_golden
 from games.engine.loop import Session
 from games.free_kick.model import LIFT_RISE_S, POWER_RISE_S, FreeKick, strike
 from physics import soccer_real as sr
@@ -27,10 +27,9 @@ class Strike:
     lift_ticks: int
 
     def plan(self) -> Plan:
+        first, *rest = presses("kick", self.power_ticks, self.lift_ticks)
         return [[("azimuth", self.azimuth), ("contact_x", self.contact[0]),
-                 ("contact_y", self.contact[1]), ("kick", None)],
-                *[[] for _ in range(self.power_ticks - 1)], [("kick", None)],
-                *[[] for _ in range(self.lift_ticks - 1)], [("kick", None)]]
+                 ("contact_y", self.contact[1]), *first], *rest]
 
     def kick(self, game: FreeKick) -> sr.RealKick:
         """The kick this strike makes from the game's spot now, flown to its verdict."""

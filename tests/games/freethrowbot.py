@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from games.engine.bot import Bot, Plan, write_golden
+from games.engine.bot import Bot, Plan, presses, write_golden
 from games.engine.loop import Session
 from games.free_throw.model import FreeThrow
 
@@ -21,7 +21,7 @@ def busy(game: FreeThrow) -> bool:
 
 def release_after(ticks: int) -> Plan:
     """Start the meter, and release ``ticks`` ticks later."""
-    return [[("shoot", None)], *[[] for _ in range(ticks - 1)], [("shoot", None)]]
+    return presses("shoot", ticks)
 
 
 def releases(first: int = 20, last: int = 105) -> Iterator[Plan]:

@@ -8,7 +8,7 @@ import math
 from collections.abc import Iterator
 from pathlib import Path
 
-from games.engine.bot import Bot, Plan, write_golden
+from games.engine.bot import Bot, Plan, presses, write_golden
 from games.engine.loop import Session
 from games.golf.model import ACCURACY_TIME, CLUB_ORDER, DT, Golf
 
@@ -19,13 +19,9 @@ def busy(game: Golf) -> bool:
 
 def swing_commands(power_ticks: int, putt: bool) -> Plan:
     """Per-tick commands of a swing: start, set power after ``power_ticks``, hit dead centre."""
-    ticks: Plan = [[("swing", None)]]
-    ticks += [[] for _ in range(power_ticks - 1)]
-    ticks.append([("swing", None)])
-    if not putt:
-        ticks += [[] for _ in range(round(ACCURACY_TIME / 2 / DT) - 1)]
-        ticks.append([("swing", None)])
-    return ticks
+    if putt:
+        return presses("swing", power_ticks)
+    return presses("swing", power_ticks, round(ACCURACY_TIME / 2 / DT))
 
 
 def shots(game: Golf) -> Iterator[Plan]:

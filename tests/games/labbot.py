@@ -10,7 +10,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from games.beanbag.model import BeanBag
-from games.engine.bot import Bot, Plan, write_golden
+from games.engine.bot import Bot, Plan, held, presses, write_golden
 from games.engine.commands import Command
 from games.engine.game import Game
 from games.engine.loop import Session
@@ -22,10 +22,6 @@ from games.shuffleboard.model import Shuffleboard
 from games.soldiers.model import MARCH, MEAN, SD, Soldiers
 from games.spring.model import SpringGame
 from physics import montecarlo, newton
-
-
-def wait(ticks: int) -> Plan:
-    return [[] for _ in range(ticks)]
 
 
 def tick(session: Session, commands: list[Command] | None = None, n: int = 1) -> None:
@@ -41,7 +37,7 @@ def gravity(session: Session, rounds: int = 3) -> None:
         g = bot.game
         n = next(n for n in range(1, 400) if newton.gravity_drop(
             newton.PLANETS[g.planet], g.box_speed, n).win)
-        bot.play([[("drop", None)], *wait(n - 1), [("drop", None)]])
+        bot.play(presses("drop", n))
 
 
 def aimed(turns: tuple[int, ...], keys: tuple[str, str], press: str,
@@ -49,12 +45,8 @@ def aimed(turns: tuple[int, ...], keys: tuple[str, str], press: str,
     """Aimed as it is or turned for a few ticks (``keys`` held: the first for a turn > 0),
     then every power the meter gives in ``powers`` (ticks from the first press to the
     second)."""
-    plans: list[Plan] = []
-    for turn in turns:
-        key = keys[0] if turn > 0 else keys[1]
-        aim: Plan = [[(key, True)], *wait(abs(turn) - 1), [(key, False)]] if turn else []
-        plans += [[*aim, [(press, None)], *wait(k - 1), [(press, None)]] for k in powers]
-    return plans
+    return [[*held(keys[0] if turn > 0 else keys[1], abs(turn)), *presses(press, k)]
+            for turn in turns for k in powers]
 
 
 def slides() -> list[Plan]:
@@ -85,9 +77,8 @@ def spring(session: Session, rounds: int = 4) -> None:
         g, plans = bot.game, list[Plan]()
         for f in (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.3):
             n = round((f * g.critical - g.damping) / 0.3)
-            key = "damp_up" if n > 0 else "damp_down"
-            turn: Plan = [[(key, True)], *wait(abs(n) - 1), [(key, False)]] if n else []
-            plans.append([*turn, [("release", None)]])
+            plans.append([*held("damp_up" if n > 0 else "damp_down", abs(n)),
+                          [("release", None)]])
         bot.play(bot.best(plans, lambda after: after.total))
 
 
@@ -98,9 +89,7 @@ def gas_tank(session: Session, rounds: int = 5) -> None:
     for _ in range(rounds):
         g = bot.game
         n = math.ceil((1.02 * g.par - g.thickness) / 0.001)
-        key = "thicker" if n > 0 else "thinner"
-        turn: Plan = [[(key, True)], *wait(abs(n) - 1), [(key, False)]] if n else []
-        bot.play([*turn, [("light", None)]])
+        bot.play([*held("thicker" if n > 0 else "thinner", abs(n)), [("light", None)]])
 
 
 def laser(session: Session) -> None:

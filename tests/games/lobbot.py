@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from games.engine.bot import Bot, Plan, write_golden
+from games.engine.bot import Bot, Plan, held, presses, write_golden
 from games.engine.loop import Session
 from games.lob.model import Lob
 
@@ -17,10 +17,9 @@ def throws(game: Lob) -> Iterator[Plan]:
     """At the angle in hand and 5-15 deg lower (a held key, 0.6 deg a tick), start the meter
     and throw 1 to 50 ticks later (the meter's whole rise)."""
     for lower in (0, 8, 16, 25):
-        turn: Plan = [[("aim_down", True)], *[[] for _ in range(lower - 1)],
-                      [("aim_down", False)]] if lower else []
+        turn = held("aim_down", lower)
         for k in range(1, 51):
-            yield [*turn, [("throw", None)], *[[] for _ in range(k - 1)], [("throw", None)]]
+            yield [*turn, *presses("throw", k)]
 
 
 def aimed(game: Lob) -> Callable[[Lob], float]:
