@@ -8,7 +8,6 @@ import math
 import numpy as np
 import pygame
 
-from games.engine import layout
 from games.engine import widgets as w
 from games.engine.game import View
 from physics import heat
@@ -45,28 +44,22 @@ class GasTankView(View):
             pygame.draw.rect(surface, color(k), (wall.left + i * wall.width / len(shown),
                              wall.top, wall.width / len(shown) + 1, wall.height))
         plot = pygame.Rect(width * 4 // 10, height // 3, width * 55 // 100, height // 2)
-        layout.claim(surface, plot)
-        pygame.draw.rect(surface, (245, 245, 240), plot)
-        pygame.draw.rect(surface, (120, 120, 120), plot, 1)
-        def point(i: int, k: float) -> tuple[float, float]:
-            return (plot.left + i / 40 * plot.width,
-                    plot.bottom - (k - 250.0) / (FLAME - 250.0) * plot.height)
-        pygame.draw.lines(surface, (220, 40, 40), False, [point(i, heat.IGNITION_K) for i in
-                                                          (0, 40)])
-        for curve, (_, c) in zip(curves, CURVES, strict=True):
-            pygame.draw.lines(surface, c, False, [point(i, k) for i, k in enumerate(curve)], 2)
-        for i, k in enumerate(fd):
-            pygame.draw.circle(surface, (20, 20, 20), point(i, k), 3)
+        depth = np.linspace(0.0, 1.0, 41).tolist()
+        inner = w.xy_plot(surface, plot, [([0.0, 1.0], [heat.IGNITION_K] * 2, (220, 40, 40)), *(
+            (depth, curve, c) for curve, (_, c) in zip(curves, CURVES, strict=True))],
+            (0.0, 1.0), (250.0, FLAME), "K across the wall; red: 550 K", "depth: flame 0,"
+            " gasoline 1", "K")
+        for i, k in enumerate(fd):  # the finite differences' nodes
+            pygame.draw.circle(surface, w.WHITE, (inner.left + i / 40 * inner.width, inner.bottom
+                               - (k - 250.0) / (FLAME - 250.0) * inner.height), 3)
         box = w.panel(surface, [f"fire {min(g.round + 1, ROUNDS)} of {ROUNDS}   score {g.score}",
                           f"{g.material}: alpha {a:.3g} m^2/s   the fire lasts {g.duration} s",
                           f"wall {g.units('mm', g.thickness)}   t {g.t:.1f} s   inner wall"
                           f" {g.inner:.0f} K (ignites over 550 K)",
-                          "dots: finite differences; red line: 550 K" if not g.book else
+                          "dots: finite differences" if not g.book else
                           "the book's closed form with its erf table", g.last], (10, 10),
                 title=g.title)
         self.banner_under(box, height)
         for i, (name, c) in enumerate([("finite differences (dots)", (230, 230, 230)),
                                        *CURVES][g.book:]):  # the book's run has no dots
             w.text(surface, name, (plot.left + 200 * i * width / 1280, plot.bottom + 8), 15, c)
-        w.text(surface, "K across the wall: flame left, gasoline right", (plot.left + 6,
-               plot.top + 4), 15, (40, 40, 40))

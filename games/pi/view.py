@@ -8,7 +8,6 @@ import math
 import numpy as np
 import pygame
 
-from games.engine import layout
 from games.engine import widgets as w
 from games.engine.game import View
 from physics.montecarlo import pi_band
@@ -48,19 +47,11 @@ class PiView(View):
         side = min(width // 2 - 20, height - top - w.px(30))
         surface.blit(self._square(side), (10, top))
         plot = pygame.Rect(width // 2 + 10, top, width // 2 - 30, side)
-        layout.claim(surface, plot)
-        pygame.draw.rect(surface, (245, 245, 240), plot)
-        lo, hi, span = 2.6, 3.7, math.log10(20_000)
-
-        def at(n: float, v: float) -> tuple[float, float]:
-            return (plot.left + math.log10(max(n, 1)) / span * plot.width,
-                    plot.bottom - (min(max(v, lo), hi) - lo) / (hi - lo) * plot.height)
-        ns = np.logspace(0, span, 60)
-        band = [at(n, math.pi + pi_band(n)) for n in ns] + [
-            at(n, math.pi - pi_band(n)) for n in ns[::-1]]
-        pygame.draw.polygon(surface, (200, 220, 240), band)
-        pygame.draw.line(surface, (40, 160, 60), at(1, math.pi), at(20_000, math.pi), 2)
-        if len(g.path) > 1:
-            pygame.draw.lines(surface, (200, 40, 40), False, [at(n, v) for n, v in g.path], 2)
-        w.text(surface, "the estimate (red) against N, log scale; band: +-1 standard error",
-               (plot.left, plot.bottom + 6), 15)
+        logs = np.linspace(0.0, 4.5, 60)  # log10 N, past the 20,000 points a round may take
+        edges = [(logs.tolist(), [math.pi + sign * pi_band(10.0 ** v) for v in logs],
+                  (120, 160, 220)) for sign in (1, -1)]  # pi +- one standard error
+        w.xy_plot(surface, plot, [*edges, ([0.0, logs[-1]], [math.pi] * 2, (40, 160, 60)),
+                                  ([math.log10(n) for n, _ in g.path], [v for _, v in g.path],
+                                   (230, 60, 60))], (0.0, float(logs[-1])), (2.6, 3.7),
+                  "the estimate (red) inside +-1 standard error (blue)", "log10 of the points",
+                  "pi")

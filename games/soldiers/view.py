@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import pygame
 
-from games.engine import layout
 from games.engine import widgets as w
 from games.engine.camera import Camera
 from games.engine.game import View
@@ -46,17 +45,15 @@ class SoldiersView(View):
                       (width // 2 + 10, 10), title=g.title)
         top = self.banner_under(box, height)
         plot = pygame.Rect(width // 2 + 10, top, width // 2 - 30, height - top - w.px(36))
-        layout.claim(surface, plot)
-        pygame.draw.rect(surface, (245, 245, 240), plot)
+        most = max((max(b.count, b.expected) for b in bars), default=1.0) * 1.05
+        inner = w.xy_plot(surface, plot, [], (MEAN - 3 * SD, MEAN + 3 * SD), (0.0, round(most)),
+                          "speeds drawn (bars) against the normal (red)", "px/s", "draws")
+        step = inner.width / len(bars) if bars else 0.0
+        for i, b in enumerate(bars):
+            h = b.count / most * inner.height
+            pygame.draw.rect(surface, (90, 120, 200), (inner.left + i * step + 2,
+                             inner.bottom - h, step - 4, h))
         if bars:
-            most = max(max(b.count, b.expected) for b in bars)
-            width_bar = plot.width / len(bars)
-            for i, b in enumerate(bars):
-                h = b.count / most * (plot.height - 20)
-                pygame.draw.rect(surface, (90, 120, 200), (plot.left + i * width_bar + 2,
-                                 plot.bottom - h, width_bar - 4, h))
-            pdf = [(plot.left + (i + 0.5) * width_bar, plot.bottom - b.expected / most *
-                    (plot.height - 20)) for i, b in enumerate(bars)]
-            pygame.draw.lines(surface, (220, 60, 60), False, pdf, 3)
-        w.text(surface, "speeds drawn (bars) against the normal (red), mean +- 3 sd",
-               (plot.left, plot.bottom + 6), 15)
+            pygame.draw.lines(surface, (230, 70, 70), False, [(inner.left + (i + 0.5) * step,
+                              inner.bottom - b.expected / most * inner.height)
+                              for i, b in enumerate(bars)], 3)

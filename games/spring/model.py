@@ -32,7 +32,7 @@ class SpringGame(Game):
                                          "late": Tone(150.0, 0.3, 0.4, noise=0.3)}
     how_to_play = ("Left/Right set the damping, Space releases the mass: settle it within"
                    " 5 mm as fast as you can. Too little rings, too much creeps.",
-                   "The dark mass is RK4, the blue outline the exact solution.")
+                   "The dark mass (white on the plot) is RK4, the blue outline the exact solution.")
     demo, demo_ticks = ((2, "damp_up", True), (30, "damp_up", False), (32, "release", None)), 90
 
     def setup(self, seed: int) -> None:

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pygame
 
-from games.engine import layout
 from games.engine import widgets as w
 from games.engine.camera import Camera
 from games.engine.game import View
@@ -50,19 +48,14 @@ class SpringView(View):
             + (f"   last {g.last:.2f} s" if g.last is not None else ""),
             f"critical damping 2*sqrt(k*m) = {g.critical:.2f} kg/s"]
         error = abs(g.trace[-1][1] - g.trace[-1][2]) if g.trace else 0.0
-        lines.append(f"RK4 (black) less the exact x (blue): {g.units('mm', error, 4)}")
+        lines.append(f"RK4 (white) less the exact x (blue): {g.units('mm', error, 4)}")
         box = w.panel(surface, lines, (width // 3 + 10, 10), title=g.title)
         plot = pygame.Rect(width // 3 + 10, self.banner_under(box, height), width * 2 // 3 - 30,
                            height // 2)
-        layout.claim(surface, plot)
-        pygame.draw.rect(surface, (250, 250, 245), plot)
-        pygame.draw.rect(surface, (120, 120, 120), plot, 1)
-        if len(g.trace) > 1:  # x against t: RK4 dark, exact blue, the rest in the middle
-            ts, *series = np.array(g.trace).T
-            xs = plot.left + (ts - ts[0]) / max(ts[-1] - ts[0], 4.0) * plot.width
-            span = 2.2 * max(np.abs(np.array(series) - rest).max(), 0.01)
-            surface.set_clip(plot)
-            for ys, color in zip(series[::-1], ((60, 120, 220), (30, 30, 30)), strict=True):
-                ys = plot.centery - (ys - rest) / span * plot.height
-                pygame.draw.lines(surface, color, False, np.column_stack((xs, ys)).tolist(), 2)
-            surface.set_clip(None)
+        ts, rk4, ex = (list(c) for c in zip(*g.trace, strict=True)) if g.trace else ([], [], [])
+        half = 1.1 * max((abs(v - rest) for v in (*rk4, *ex)), default=0.0) + 0.01  # m
+        start = ts[0] - g.dt if ts else 0.0  # the release (or the trace's oldest kept tick)
+        w.xy_plot(surface, plot, [(ts, ex, (90, 150, 240)), (ts, rk4, w.WHITE)],
+                  (start, start + max(ts[-1] - start if ts else 0.0, 4.0)),
+                  (round(rest - half, 2), round(rest + half, 2)),
+                  "x against t: RK4 white, exact blue", "t (s)", "x (m)")
