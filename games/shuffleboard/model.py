@@ -37,12 +37,16 @@ class Shuffleboard(Game):
         self.mu, self.angle = self.setting("mu", float), 0.0
         self.pucks: list[list[float]] = []  # [x, y, vx, vy] of each puck on the table
         self.meter, self.shot, self.knocks = Meter(1.0), 0, 0
-        self.book_x: float | None = None  # where the book's program would stop the last puck
         self.v0 = 0.0
 
     @property
     def moving(self) -> bool:
         return any(p[2] or p[3] for p in self.pucks)
+
+    @property
+    def book_x(self) -> float | None:
+        """m: where the book's program would stop the last puck (None before the first)."""
+        return newton.shuffleboard(self.mu, self.v0).x if self.v0 else None
 
     @property
     def score(self) -> int:
@@ -60,7 +64,7 @@ class Shuffleboard(Game):
         self.v0 = SPEEDS[0] + self.meter.stop() * (SPEEDS[1] - SPEEDS[0])
         a = math.radians(self.angle)
         self.pucks.append([0.0, 0.0, self.v0 * math.cos(a), self.v0 * math.sin(a)])
-        self.book_x, self.shot = newton.shuffleboard(self.mu, self.v0).x, self.shot + 1
+        self.shot += 1
         self.events.append("slide")
 
     def advance(self, dt: float) -> None:
