@@ -519,45 +519,79 @@ def _gauge_face(radius: int, high: float, label: str, red_from: float | None, st
 def xy_plot(surface: pygame.Surface, rect: pygame.Rect,
             series: Sequence[tuple[Sequence[float], Sequence[float], Color]],
             x_range: tuple[float, float], y_range: tuple[float, float], title: str = "",
-            x_label: str = "", y_label: str = "", right_room: int = 0) -> pygame.Rect:
+            x_label: str = "", y_label: str = "", right_room: int = 0,
+            opaque: bool = False) -> pygame.Rect:
     """Lines of (xs, ys, colour) in a box with its ranges' end values on the axes; the plot
     area (its margins made to hold the title and the axes' words at the frame's text size,
-    and ``right_room`` px more on the right, for a second scale)."""
-    surface.blit(shade(rect.size, 200), layout.claim(surface, rect))
-    pygame.draw.rect(surface, (90, 90, 110), rect, 1)
+    and ``right_room`` px more on the right, for a second scale). The box, its axes and its
+    words are one image, made once per size, ranges, words and text size (a plot's lines
+    change every frame, its frame seldom); only the lines are drawn each frame. An
+    ``opaque`` box (a plot on a plain background, with nothing to show through it) is
+    blitted without blending: about four times faster for a plot half the frame wide."""
+    image, local, words = _plot_frame(rect.size, x_range, y_range, title, x_label, y_label,
+                                      right_room, text_px(12), text_px(14), px(4, 2), opaque)
+    surface.blit(image, layout.claim(surface, rect))
+    for box, message in words:  # the frame's words, for the layout's checks
+        layout.mark(surface, "text", box.move(rect.topleft), message)
+    inner = local.move(rect.topleft)
     (x0, x1), (y0, y1) = x_range, y_range
-    f = font(text_px(12))
-    label_h = f.get_linesize()
-    title_h = font(text_px(14)).get_linesize() if title else 0
-    gap = px(4, 2)
-    left = max(f.size(t)[0] for t in (f"{y0:g}", f"{y1:g}", y_label, " ")) + 2 * gap
-    left = max(left, f.size(f"{x0:g}")[0] // 2 + gap)
-    right = f.size(f"{x1:g}")[0] // 2 + gap + right_room
-    top = gap + title_h + label_h // 2 + gap
-    inner = pygame.Rect(rect.left + left, rect.top + top, max(rect.width - left - right, 1),
-                        max(rect.height - top - label_h - 2 * gap, 1))
 
     def to(x: float, y: float) -> tuple[float, float]:
         return (inner.left + (x - x0) / (x1 - x0) * inner.width,
                 inner.bottom - (y - y0) / (y1 - y0) * inner.height)
 
-    pygame.draw.rect(surface, (70, 70, 90), inner, 1)
     for xs, ys, color in series:
         pts = [to(x, y) for x, y in zip(xs, ys, strict=True) if y0 <= y <= y1]
         if len(pts) > 1:
             pygame.draw.lines(surface, color, False, pts, 2)
-    if title:
-        text(surface, fit(title, 14, rect.width - 2 * gap), (rect.left + gap, rect.top + gap),
-             14, ACCENT)
-    below = inner.bottom + gap // 2
-    ends = [text(surface, f"{x0:g}", (inner.left, below), 12, anchor="midtop"),
-            text(surface, f"{x1:g}", (inner.right, below), 12, anchor="midtop")]
-    if x_label:  # in the middle, if it clears the ends' numbers
-        words = rendered(x_label, text_px(12), WHITE).get_rect(midtop=(inner.centerx, below))
-        if words.collidelist(ends) < 0:
-            text(surface, x_label, words.topleft, 12)
-    text(surface, f"{y1:g}", (inner.left - gap, inner.top), 12, anchor="midright")
-    text(surface, f"{y0:g}", (inner.left - gap, inner.bottom), 12, anchor="bottomright")
-    if y_label and inner.height > 3 * label_h:
-        text(surface, y_label, (inner.left - gap, inner.centery), 12, anchor="midright")
     return inner
+
+
+@lru_cache(maxsize=8)  # a plot or two on screen; each image is its box's size
+def _plot_frame(size: tuple[int, int], x_range: tuple[float, float],
+                y_range: tuple[float, float], title: str, x_label: str, y_label: str,
+                right_room: int, small: int, large: int, gap: int, opaque: bool = False,
+                ) -> tuple[pygame.Surface, pygame.Rect, tuple[tuple[pygame.Rect, str], ...]]:
+    """:func:`xy_plot`'s still part at ``size``: the image, the plot area in it, and each
+    word's box in it (``small`` and ``large`` the text sizes in px, ``gap`` the margin)."""
+    if opaque:
+        image = pygame.Surface(size)
+        image.fill(PANEL)
+    else:
+        image = shade(size, 200).copy()  # shade's box is shared: draw on a copy
+    rect = image.get_rect()
+    pygame.draw.rect(image, (90, 90, 110), rect, 1)
+    (x0, x1), (y0, y1) = x_range, y_range
+    f = font(small)
+    label_h = f.get_linesize()
+    title_h = font(large).get_linesize() if title else 0
+    left = max(f.size(t)[0] for t in (f"{y0:g}", f"{y1:g}", y_label, " ")) + 2 * gap
+    left = max(left, f.size(f"{x0:g}")[0] // 2 + gap)
+    right = f.size(f"{x1:g}")[0] // 2 + gap + right_room
+    top = gap + title_h + label_h // 2 + gap
+    inner = pygame.Rect(left, top, max(rect.width - left - right, 1),
+                        max(rect.height - top - label_h - 2 * gap, 1))
+    pygame.draw.rect(image, (70, 70, 90), inner, 1)
+    words: list[tuple[pygame.Rect, str]] = []
+
+    def word(message: str, size: int, color: Color, **anchor: tuple[int, int]) -> pygame.Rect:
+        picture = rendered(message, size, color)
+        box = picture.get_rect(**anchor)
+        image.blit(picture, box)
+        words.append((box, message))
+        return box
+
+    if title:
+        word(fit(title, 14, rect.width - 2 * gap), large, ACCENT, topleft=(gap, gap))
+    below = inner.bottom + gap // 2
+    ends = [word(f"{x0:g}", small, WHITE, midtop=(inner.left, below)),
+            word(f"{x1:g}", small, WHITE, midtop=(inner.right, below))]
+    if x_label:  # in the middle, if it clears the ends' numbers
+        box = rendered(x_label, small, WHITE).get_rect(midtop=(inner.centerx, below))
+        if box.collidelist(ends) < 0:
+            word(x_label, small, WHITE, topleft=box.topleft)
+    word(f"{y1:g}", small, WHITE, midright=(inner.left - gap, inner.top))
+    word(f"{y0:g}", small, WHITE, bottomright=(inner.left - gap, inner.bottom))
+    if y_label and inner.height > 3 * label_h:
+        word(y_label, small, WHITE, midright=(inner.left - gap, inner.centery))
+    return image, inner, tuple(words)

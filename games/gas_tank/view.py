@@ -18,9 +18,11 @@ CURVES = (("slab, exact", (230, 120, 40)), ("semi-infinite, erf", (60, 120, 220)
           ("book's erf table", (120, 200, 120)))
 
 
-def color(k: float) -> tuple[int, int, int]:
-    f = min(max((k - heat.INITIAL_K) / (FLAME - heat.INITIAL_K), 0.0), 1.0)
-    return int(60 + 195 * f), int(60 + 80 * f * (1 - f)), int(200 * (1 - f))
+def colors(kelvin: list[float]) -> pygame.Surface:
+    """The wall's temperatures as a strip a pixel high, blue (300 K) to red (the flame)."""
+    f = np.clip((np.array(kelvin) - heat.INITIAL_K) / (FLAME - heat.INITIAL_K), 0.0, 1.0)
+    rgb = np.stack([60 + 195 * f, 60 + 80 * f * (1 - f), 200 * (1 - f)], axis=-1)
+    return pygame.surfarray.make_surface(rgb.astype(np.uint8)[:, None, :])
 
 
 class GasTankView(View):
@@ -40,15 +42,13 @@ class GasTankView(View):
             [heat.wall_temperature(float(x), g.t, a, FLAME, erf) if g.t else 300.0 for x in xs]
             for erf in (math.erf, heat.book_erf))]
         shown = fd or curves[2 if g.book else 0]
-        for i, k in enumerate(shown):
-            pygame.draw.rect(surface, color(k), (wall.left + i * wall.width / len(shown),
-                             wall.top, wall.width / len(shown) + 1, wall.height))
+        surface.blit(pygame.transform.scale(colors(shown), wall.size), wall)  # one strip
         plot = pygame.Rect(width * 4 // 10, height // 3, width * 55 // 100, height // 2)
         depth = np.linspace(0.0, 1.0, 41).tolist()
         inner = w.xy_plot(surface, plot, [([0.0, 1.0], [heat.IGNITION_K] * 2, (220, 40, 40)), *(
             (depth, curve, c) for curve, (_, c) in zip(curves, CURVES, strict=True))],
             (0.0, 1.0), (250.0, FLAME), "K across the wall; red: 550 K", "depth: flame 0,"
-            " gasoline 1", "K")
+            " gasoline 1", "K", opaque=True)
         for i, k in enumerate(fd):  # the finite differences' nodes
             pygame.draw.circle(surface, w.WHITE, (inner.left + i / 40 * inner.width, inner.bottom
                                - (k - 250.0) / (FLAME - 250.0) * inner.height), 3)
@@ -58,7 +58,7 @@ class GasTankView(View):
                           f" {g.inner:.0f} K (ignites over 550 K)",
                           "dots: finite differences" if not g.book else
                           "the book's closed form with its erf table", g.last], (10, 10),
-                title=g.title)
+                title=g.title, live=g.burning)  # its clock changes every frame of a fire
         self.banner_under(box, height)
         for i, (name, c) in enumerate([("finite differences (dots)", (230, 230, 230)),
                                        *CURVES][g.book:]):  # the book's run has no dots

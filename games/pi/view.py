@@ -42,7 +42,8 @@ class PiView(View):
         box = w.panel(surface, [f"round {min(g.round + 1, ROUNDS)} of {ROUNDS}   score {g.score}",
                           f"points {g.n}   inside {g.inside}   pi ~ {g.estimate:.5f}",
                           f"standard error {g.band:.5f}   off by {g.estimate - math.pi:+.5f}",
-                          f"last: {g.last or '-'}"], (10, 10), title=g.title)
+                          f"last: {g.last or '-'}"], (10, 10), title=g.title,
+                      live=g.raining)
         top = self.banner_under(box, height)
         side = min(width // 2 - 20, height - top - w.px(30))
         surface.blit(self._square(side), (10, top))
@@ -54,4 +55,4 @@ class PiView(View):
                                   ([math.log10(n) for n, _ in g.path], [v for _, v in g.path],
                                    (230, 60, 60))], (0.0, float(logs[-1])), (2.6, 3.7),
                   "the estimate (red) inside +-1 standard error (blue)", "log10 of the points",
-                  "pi")
+                  "pi", opaque=True)

@@ -3,6 +3,8 @@ against the normal's expected counts."""
 
 from __future__ import annotations
 
+import math
+
 import pygame
 
 from games.engine import widgets as w
@@ -42,12 +44,15 @@ class SoldiersView(View):
         lines.append(f"{len(g.speeds)} speeds: chi-square {chi_square(bars):.1f} on 12 bars"
                      " (about 11 if normal)" if bars else "no speeds drawn yet")
         box = w.panel(surface, [*lines, "the book's formula" if g.book else "the inverse fixed"],
-                      (width // 2 + 10, 10), title=g.title)
+                      (width // 2 + 10, 10), title=g.title,
+                      live=g.marching)  # its clock changes every frame
         top = self.banner_under(box, height)
         plot = pygame.Rect(width // 2 + 10, top, width // 2 - 30, height - top - w.px(36))
-        most = max((max(b.count, b.expected) for b in bars), default=1.0) * 1.05
-        inner = w.xy_plot(surface, plot, [], (MEAN - 3 * SD, MEAN + 3 * SD), (0.0, round(most)),
-                          "speeds drawn (bars) against the normal (red)", "px/s", "draws")
+        most = 50.0 * math.ceil(max((max(b.count, b.expected) for b in bars), default=1.0)
+                                * 1.05 / 50.0)  # in whole 50s: the plot's frame seldom changes
+        inner = w.xy_plot(surface, plot, [], (MEAN - 3 * SD, MEAN + 3 * SD), (0.0, most),
+                          "speeds drawn (bars) against the normal (red)", "px/s", "draws",
+                          opaque=True)
         step = inner.width / len(bars) if bars else 0.0
         for i, b in enumerate(bars):
             h = b.count / most * inner.height
